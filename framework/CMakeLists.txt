@@ -1,0 +1,51 @@
+configure_file(include/pnlidar/version.h.in
+               "${CMAKE_CURRENT_BINARY_DIR}/include/pnlidar/version.h" @ONLY)
+
+add_library(pnlidar_framework SHARED
+  src/diagnostics.cpp
+  src/params.cpp
+  src/contract.cpp
+  src/stage.cpp
+  src/plugin_loader.cpp
+  src/yaml_tree.cpp
+  src/pipeline_parse.cpp
+  src/pipeline_validate.cpp
+  src/executor.cpp
+  src/resources.cpp
+  src/tasks.cpp
+  src/log.cpp
+  src/metrics_io.cpp
+  src/testing/stage_harness.cpp
+)
+add_library(pnlidar::framework ALIAS pnlidar_framework)
+target_include_directories(pnlidar_framework PUBLIC
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>"
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>"
+  "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+# The public headers need C++20 (concepts); consumers of the installed package get it too.
+target_compile_features(pnlidar_framework PUBLIC cxx_std_20)
+# Eigen, fmt, nlohmann-json and Boost.DLL's alias macro appear in public headers; their settings travel with the
+# framework target so that every plugin is built the way the framework was.
+target_link_libraries(pnlidar_framework
+  PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json Threads::Threads Boost::headers
+  PRIVATE yaml-cpp ${CMAKE_DL_LIBS})
+target_compile_definitions(pnlidar_framework
+  PUBLIC BOOST_DLL_USE_STD_FS
+  PRIVATE PNLIDAR_BUILDING_FRAMEWORK
+          PNLIDAR_PLUGIN_SUBDIR="${PNLIDAR_PLUGIN_SUBDIR}")
+set_target_properties(pnlidar_framework PROPERTIES
+  OUTPUT_NAME pnlidar
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON
+  EXPORT_NAME framework)
+target_link_options(pnlidar_framework PRIVATE "LINKER:-z,defs")
+
+# (The include directory reaches the export through INSTALL_INTERFACE above.)
+install(TARGETS pnlidar_framework EXPORT pnlidarTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/pnlidar DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        FILES_MATCHING PATTERN "*.h")
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/include/pnlidar/version.h"
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pnlidar)

@@ -1,0 +1,34 @@
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "pnlidar/diagnostics.h"
+
+namespace pnlidar {
+
+// A configuration value as written in a pipeline file (or a --set argument), with the
+// place every part of it came from. The framework reads YAML into this once, so that no
+// stage ever sees a raw YAML node and every message can say file:line:col.
+struct ConfigNode {
+  enum class Kind { Null, Scalar, Sequence, Map };
+  Kind kind = Kind::Null;
+  std::string scalar;     // Scalar: the text as written (after ${ENV} substitution)
+  bool quoted = false;    // Scalar: written in quotes (so "1" is a string, not a number)
+  std::vector<ConfigNode> items;                          // Sequence
+  std::vector<std::pair<std::string, ConfigNode>> entries;  // Map, in file order
+  std::vector<SourceLocation> key_where;                  // Map: where each key is written
+  SourceLocation where;
+
+  bool is_map() const { return kind == Kind::Map; }
+  bool is_scalar() const { return kind == Kind::Scalar; }
+  bool is_sequence() const { return kind == Kind::Sequence; }
+  const ConfigNode* find(const std::string& key) const {
+    for (auto& [k, v] : entries)
+      if (k == key) return &v;
+    return nullptr;
+  }
+};
+
+}  // namespace pnlidar

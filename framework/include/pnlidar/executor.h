@@ -1,0 +1,101 @@
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "pnlidar/export.h"
+#include "pnlidar/payload.h"
+#include "pnlidar/pipeline.h"
+
+namespace pnlidar {
+
+struct StageTiming {
+  std::string name;
+  std::string type;
+  std::uint64_t calls = 0;
+  double mean_ms = 0, median_ms = 0, p95_ms = 0, max_ms = 0, total_ms = 0;
+};
+
+struct Progress {
+  std::uint64_t frames = 0;    // done so far
+  std::uint64_t expected = 0;  // 0 when unknown
+  double elapsed_s = 0;
+};
+
+struct ExecutorOptions {
+  std::filesystem::path output_dir;             // empty: the run writes no files
+  std::optional<std::uint64_t> max_frames;      // overrides the pipeline's `frames`
+  std::function<void(const Progress&)> on_frame;  // called after every frame
+  const std::atomic<bool>* stop = nullptr;      // set to end the run after the current frame
+};
+
+// How a run ended.
+struct RunReport {
+  enum class Outcome { Completed, Stopped, ConfigError, RuntimeError };
+  Outcome outcome = Outcome::Completed;
+  std::string error;  // for the error outcomes, every line naming its stage
+  std::uint64_t frames = 0;
+  double wall_s = 0;
+  std::vector<StageTiming> timings;  // in schedule order
+  nlohmann::json metrics = nlohmann::json::object();  // evaluator instance -> its metrics
+  bool ok() const { return outcome == Outcome::Completed || outcome == Outcome::Stopped; }
+};
+
+class ExecutorImpl;
+
+// Runs a validated pipeline frame by frame: every stage once per frame in topological
+// order, on this thread; background tasks on the pipeline's worker threads. Given the same
+// pipeline, input and seed, the outputs are the same.
+class PNLIDAR_API Executor {
+ public:
+  Executor(ValidatedPipeline pipeline, ExecutorOptions options = {});
+  ~Executor();  // closes if still open
+  Executor(const Executor&) = delete;
+  Executor& operator=(const Executor&) = delete;
+
+  // Opens every stage in schedule order. Throws ConfigError naming the stage on failure
+  // (the stages already opened are closed again).
+  void open();
+  // Runs one frame. `inputs` feeds graph input streams by name. Returns false when a source
+  // reported end of stream (nothing downstream ran). Throws RuntimeError naming the stage
+  // and frame when a stage fails.
+  bool tick(const std::vector<std::pair<std::string, Packet>>& inputs = {});
+  // What stream `name` carried in the last frame (nullptr if nothing).
+  Packet stream(std::string_view name) const;
+  // Resets every stage's state (trackers, learners).
+  void reset();
+  // Closes every stage, then finishes or cancels background tasks. Idempotent. Collects
+  // the evaluators' metrics. Throws RuntimeError if a stage failed to close (all are closed).
+  void close();
+
+  // open, frames until a source ends / the frame limit / a stop request, close. Never
+  // throws: every error is in the report, and stages are closed whatever happened.
+  RunReport run();
+
+  std::uint64_t frames_done() const;
+  std::vector<StageTiming> timings() const;
+  nlohmann::json metrics() const;  // valid after close()
+  const ValidatedPipeline& pipeline() const;
+
+ private:
+  std::unique_ptr<ExecutorImpl> impl_;
+};
+
+// {"frames": N, "wall_s": x, "stages": {"<instance>": {"type", "calls", "mean_ms", ...}}}
+PNLIDAR_API nlohmann::json timings_json(const RunReport& report);
+// Writes <dir>/metrics.json and <dir>/timings.json, each atomically (temporary + rename).
+PNLIDAR_API void write_run_outputs(const RunReport& report, const std::filesystem::path& dir);
+// Writes `text` to `path` through a temporary file and a rename, so a reader never sees a
+// half-written file and a crash never destroys the previous version.
+PNLIDAR_API void write_file_atomically(const std::filesystem::path& path, const std::string& text);
+
+}  // namespace pnlidar

@@ -1,0 +1,143 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+#include "pnlidar/contract.h"
+#include "pnlidar/diagnostics.h"
+#include "pnlidar/export.h"
+#include "pnlidar/log.h"
+#include "pnlidar/params.h"
+#include "pnlidar/payload.h"
+#include "pnlidar/resources.h"
+#include "pnlidar/tasks.h"
+
+namespace pnlidar {
+
+struct StageRuntime;  // the executor's bookkeeping for one stage instance
+
+// What a stage instance may ask of the framework for its whole life. Owned by the executor.
+class PNLIDAR_API StageContext {
+ public:
+  explicit StageContext(StageRuntime& rt) : rt_(rt) {}
+
+  const std::string& name() const;  // instance name from the pipeline
+  const std::string& type() const;  // e.g. "clustering.adaptive"
+  const Logger& log() const;
+  // Seed for this instance's random numbers: from the pipeline seed and the instance name,
+  // so adding a stage never changes another stage's random stream.
+  std::uint64_t seed() const;
+  // Where this run writes files; empty when the run writes none (no --output).
+  const std::filesystem::path& output_dir() const;
+  // The pipeline file's folder (Path parameters are already resolved against it).
+  const std::filesystem::path& pipeline_dir() const;
+  // True when the pipeline asks for reproducible runs: stages that hand work to background
+  // tasks must then make the result visible at a frame fixed in advance.
+  bool deterministic() const;
+  TaskQueue& tasks();
+  // The resource the contract declared under `name` (bound to a pipeline-wide name).
+  template <PayloadType T>
+  Resource<T> resource(std::string_view name) const {
+    return Resource<T>(resource_cell(name, T::kTypeName));
+  }
+  // Sources: how many frames they will produce, for progress and ETA (0 = unknown).
+  void set_expected_frames(std::uint64_t n);
+  // True once the run was asked to stop (Ctrl-C, --frames reached): long loops may end early.
+  bool stop_requested() const;
+
+ private:
+  ResourceCell* resource_cell(std::string_view name, std::string_view type) const;
+  StageRuntime& rt_;
+};
+
+// One frame's view of a stage's ports.
+class PNLIDAR_API FrameContext {
+ public:
+  FrameContext(StageRuntime& rt, StageContext& ctx, std::uint64_t index)
+      : rt_(rt), ctx_(ctx), index_(index) {}
+
+  // 0-based index of this frame in the run.
+  std::uint64_t index() const { return index_; }
+  StageContext& stage() { return ctx_; }
+
+  // True when something arrived on input `port` this frame.
+  bool has(std::string_view port) const { return input_packet(port) != nullptr; }
+  // The payload on input `port`; throws RuntimeError when none arrived.
+  template <PayloadType T>
+  const T& in(std::string_view port) const {
+    return *in_ptr_required<T>(port);
+  }
+  // The payload on input `port`, or nullptr when none arrived.
+  template <PayloadType T>
+  std::shared_ptr<const T> in_ptr(std::string_view port) const {
+    return payload_cast<T>(input_packet(port));
+  }
+  Packet in_packet(std::string_view port) const { return input_packet(port); }
+
+  // Emits `value` on output `port` (at most once per port per frame).
+  template <PayloadType T>
+  void out(std::string_view port, std::shared_ptr<const T> value) {
+    output_packet(port, std::move(value), T::kTypeName);
+  }
+  // Creates a payload on output `port` and returns it for filling in during this call.
+  template <PayloadType T, class... Args>
+  T& emplace(std::string_view port, Args&&... args) {
+    auto p = std::make_shared<T>(std::forward<Args>(args)...);
+    T& ref = *p;
+    output_packet(port, std::move(p), T::kTypeName);
+    return ref;
+  }
+  // Sources: there are no more frames. Nothing emitted in this call is used.
+  void end_of_stream();
+
+ private:
+  template <PayloadType T>
+  std::shared_ptr<const T> in_ptr_required(std::string_view port) const {
+    auto p = payload_cast<T>(input_packet(port));
+    if (!p) missing_input(port, T::kTypeName);
+    return p;
+  }
+  Packet input_packet(std::string_view port) const;
+  [[noreturn]] void missing_input(std::string_view port, std::string_view type) const;
+  void output_packet(std::string_view port, Packet p, std::string_view type);
+
+  StageRuntime& rt_;
+  StageContext& ctx_;
+  std::uint64_t index_;
+};
+
+// Base class of every stage. A stage type also provides
+//   static void declare(pnlidar::Contract&);      // ports, parameters, category, doc
+// and may provide
+//   static void validate(const pnlidar::Params&, std::vector<pnlidar::ParamIssue>&);
+// for rules across parameters, checked with the pipeline before anything opens.
+//
+// Lifecycle: open (parameters already validated) -> process once per frame -> close.
+// The framework never calls one instance from two threads at once. A stage may throw any
+// std::exception from these methods: the framework turns it into an error naming the stage
+// and, for ParamError, the parameter's place in the pipeline file.
+class PNLIDAR_API Stage {
+ public:
+  virtual ~Stage();
+  virtual void open(StageContext& ctx, const Params& params);
+  virtual void process(FrameContext& frame) = 0;
+  // Flushes and releases. Called once even when an earlier frame failed.
+  virtual void close(StageContext& ctx);
+  // Stateful stages (trackers, learners) drop their state, as at the start of a sequence.
+  virtual void reset();
+  // Evaluators: the metrics so far, an object with a "kind" field (e.g. "segmentation").
+  virtual nlohmann::json metrics() const;
+};
+
+// A problem found by a stage's static validate().
+struct ParamIssue {
+  std::string param;  // the parameter it is about (its location is reported), or empty
+  std::string message;
+};
+
+}  // namespace pnlidar

@@ -1,0 +1,58 @@
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "pnlidar/diagnostics.h"
+#include "pnlidar/executor.h"
+#include "pnlidar/payload.h"
+
+namespace pnlidar::testing {
+
+// Runs one stage alone, configured from the same YAML as in a pipeline:
+//
+//   StageHarness h(R"(
+//     type: clustering.euclidean
+//     params: {tolerance: 0.5}
+//   )");
+//   h.push("cloud", make_cloud(...));
+//   h.run();
+//   auto clusters = h.output<ClusterList>("clusters");
+//
+// Inputs not wired in the snippet are fed by push(); outputs are read back by port name.
+// Stage types come from the built-in plugin folder, PNLIDAR_PLUGIN_PATH and `plugin_paths`.
+class StageHarness {
+ public:
+  PNLIDAR_API explicit StageHarness(std::string_view stage_yaml,
+                                    std::vector<std::filesystem::path> plugin_paths = {},
+                                    std::filesystem::path output_dir = {});
+  PNLIDAR_API ~StageHarness();
+
+  // The configuration problems of a snippet (empty when it is valid).
+  PNLIDAR_API static Diagnostics validate(std::string_view stage_yaml,
+                                          std::vector<std::filesystem::path> plugin_paths = {});
+
+  PNLIDAR_API void push(const std::string& port, Packet p);
+  // Runs one frame with what was pushed; false when the stage (a source) ended.
+  PNLIDAR_API bool run();
+  PNLIDAR_API Packet output_packet(const std::string& port) const;
+  template <PayloadType T>
+  std::shared_ptr<const T> output(const std::string& port) const {
+    return payload_cast<T>(output_packet(port));
+  }
+  PNLIDAR_API void reset();
+  PNLIDAR_API void close();
+  PNLIDAR_API nlohmann::json metrics();  // closes first
+  PNLIDAR_API Executor& executor();
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace pnlidar::testing

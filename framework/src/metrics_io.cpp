@@ -1,0 +1,65 @@
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include "pnlidar/executor.h"
+
+namespace pnlidar {
+
+void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
+  namespace fs = std::filesystem;
+  if (path.has_parent_path()) fs::create_directories(path.parent_path());
+  fs::path tmp = path;
+  tmp += fmt::format(".tmp.{}", ::getpid());
+  int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw RuntimeError(fmt::format("{}: cannot write: {}", tmp.string(), std::strerror(errno)));
+  const char* p = text.data();
+  std::size_t left = text.size();
+  while (left > 0) {
+    ssize_t n = ::write(fd, p, left);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      int e = errno;
+      ::close(fd);
+      ::unlink(tmp.c_str());
+      throw RuntimeError(fmt::format("{}: write failed: {}", tmp.string(), std::strerror(e)));
+    }
+    p += n;
+    left -= std::size_t(n);
+  }
+  // The data must be on disk before the rename makes it the file's content.
+  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+    int e = errno;
+    ::unlink(tmp.c_str());
+    throw RuntimeError(fmt::format("{}: flush failed: {}", tmp.string(), std::strerror(e)));
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    int e = errno;
+    ::unlink(tmp.c_str());
+    throw RuntimeError(fmt::format("{}: rename failed: {}", path.string(), std::strerror(e)));
+  }
+}
+
+nlohmann::json timings_json(const RunReport& report) {
+  nlohmann::json stages = nlohmann::json::object();
+  for (const auto& t : report.timings) {
+    stages[t.name] = {{"type", t.type},       {"calls", t.calls},         {"mean_ms", t.mean_ms},
+                      {"median_ms", t.median_ms}, {"p95_ms", t.p95_ms}, {"max_ms", t.max_ms},
+                      {"total_ms", t.total_ms}};
+  }
+  double fps = report.wall_s > 0 ? double(report.frames) / report.wall_s : 0.0;
+  return {{"frames", report.frames}, {"wall_s", report.wall_s}, {"frames_per_s", fps}, {"stages", stages}};
+}
+
+void write_run_outputs(const RunReport& report, const std::filesystem::path& dir) {
+  write_file_atomically(dir / "metrics.json", report.metrics.dump(2) + "\n");
+  write_file_atomically(dir / "timings.json", timings_json(report).dump(2) + "\n");
+}
+
+}  // namespace pnlidar

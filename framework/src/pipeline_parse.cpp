@@ -1,0 +1,285 @@
+// Reading a pipeline file into a PipelineSpec: structure and value shapes only.
+
+#include <cctype>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "pipeline_internal.h"
+#include "pnlidar/pipeline.h"
+#include "yaml_tree.h"
+
+namespace pnlidar {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::vector<std::string> kTopKeys = {"schema", "name", "description", "seed", "frames",
+                                           "execution", "plugin_paths", "inputs", "stages"};
+const std::vector<std::string> kStageKeys = {"name", "type", "inputs", "outputs", "params", "resources"};
+const std::vector<std::string> kExecutionKeys = {"deterministic", "workers"};
+
+std::string kind_name(const ConfigNode& n) {
+  switch (n.kind) {
+    case ConfigNode::Kind::Null: return "nothing";
+    case ConfigNode::Kind::Scalar: return "a value";
+    case ConfigNode::Kind::Sequence: return "a list";
+    case ConfigNode::Kind::Map: return "a mapping";
+  }
+  return "?";
+}
+
+void unknown_key(Diagnostics& d, const SourceLocation& where, const std::string& key,
+                 const std::vector<std::string>& known, const std::string& context, const std::string& stage = {}) {
+  std::string hint = did_you_mean(key, known);
+  std::string msg = fmt::format("unknown key '{}' in {}", key, context);
+  if (!hint.empty()) msg += fmt::format("; did you mean '{}'?", hint);
+  else msg += fmt::format(" (known keys: {})", fmt::join(known, ", "));
+  d.add(Diagnostic{where, stage, {}, msg});
+}
+
+bool parse_u64(const ConfigNode& n, std::uint64_t& out) {
+  if (!n.is_scalar() || n.scalar.empty()) return false;
+  for (char c : n.scalar)
+    if (!std::isdigit(static_cast<unsigned char>(c))) return false;
+  try {
+    out = std::stoull(n.scalar);
+  } catch (...) {
+    return false;
+  }
+  return true;
+}
+
+bool parse_bool(const std::string& s, bool& out) {
+  if (s == "true" || s == "True" || s == "yes" || s == "on") return out = true, true;
+  if (s == "false" || s == "False" || s == "no" || s == "off") return out = false, true;
+  return false;
+}
+
+bool valid_name(const std::string& s) {
+  if (s.empty()) return false;
+  for (char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
+  return true;
+}
+
+std::vector<Wire> read_wires(const ConfigNode& n, const std::string& what, const StageConfig& st, Diagnostics& d) {
+  std::vector<Wire> out;
+  if (n.kind == ConfigNode::Kind::Null) return out;
+  if (!n.is_map()) {
+    d.add(Diagnostic{n.where, st.name, st.type,
+                     fmt::format("'{}' must be a mapping of port: stream, not {}", what, kind_name(n))});
+    return out;
+  }
+  for (std::size_t i = 0; i < n.entries.size(); ++i) {
+    const auto& [port, value] = n.entries[i];
+    if (!value.is_scalar() || value.scalar.empty()) {
+      d.add(Diagnostic{value.where.known() ? value.where : n.key_where[i], st.name, st.type,
+                       fmt::format("{}.{} must name a stream", what, port)});
+      continue;
+    }
+    out.push_back(Wire{port, value.scalar, value.where});
+  }
+  return out;
+}
+
+}  // namespace
+
+StageConfig read_stage_config(const ConfigNode& n, std::size_t index, Diagnostics& d) {
+  StageConfig st;
+  st.where = n.where;
+  if (!n.is_map()) {
+    d.add(n.where, fmt::format("stages[{}] must be a mapping with name, type, ...; found {}", index, kind_name(n)));
+    return st;
+  }
+  if (const ConfigNode* name = n.find("name"); name && name->is_scalar()) st.name = name->scalar;
+  if (const ConfigNode* type = n.find("type"); type && type->is_scalar()) {
+    st.type = type->scalar;
+    st.type_where = type->where;
+  }
+  if (st.name.empty()) {
+    d.add(n.where, fmt::format("stages[{}] has no 'name'", index));
+    st.name = fmt::format("stages[{}]", index);
+  } else if (!valid_name(st.name)) {
+    d.add(Diagnostic{n.find("name")->where, st.name, st.type,
+                     "stage names may use letters, digits, '_' and '-' only"});
+  }
+  if (st.type.empty()) d.add(Diagnostic{n.where, st.name, {}, "no 'type' given (e.g. type: clustering.adaptive)"});
+  for (std::size_t i = 0; i < n.entries.size(); ++i) {
+    const auto& [key, value] = n.entries[i];
+    if (key == "inputs") st.inputs = read_wires(value, key, st, d);
+    else if (key == "outputs") st.outputs = read_wires(value, key, st, d);
+    else if (key == "resources") st.resources = read_wires(value, key, st, d);
+    else if (key == "params") {
+      if (value.is_map()) st.params = value;
+      else if (value.kind != ConfigNode::Kind::Null)
+        d.add(Diagnostic{value.where, st.name, st.type, "'params' must be a mapping of name: value"});
+    } else if (key != "name" && key != "type") {
+      unknown_key(d, n.key_where[i], key, kStageKeys, "a stage", st.name);
+    }
+  }
+  if (!st.params.is_map()) {
+    st.params.kind = ConfigNode::Kind::Map;
+    st.params.where = st.where;
+  }
+  return st;
+}
+
+
+PipelineSpec parse_pipeline_text(const std::string& text, const std::string& file_label, const fs::path& dir,
+                                 Diagnostics& d) {
+  PipelineSpec spec;
+  spec.file = file_label;
+  spec.dir = dir;
+  std::size_t before = d.size();
+  ConfigNode root = parse_yaml(text, file_label, d);
+  if (d.size() > before && root.kind == ConfigNode::Kind::Null) return spec;
+  SourceLocation top{file_label, 1, 1};
+  if (!root.is_map()) {
+    d.add(top, "a pipeline must be a mapping with 'schema' and 'stages'");
+    return spec;
+  }
+  const ConfigNode* schema = root.find("schema");
+  if (!schema) d.add(top, fmt::format("missing 'schema: {}'", kPipelineSchema));
+  else if (!schema->is_scalar() || schema->scalar != kPipelineSchema)
+    d.add(schema->where, fmt::format("unsupported schema '{}'; this framework reads '{}'", schema->scalar,
+                                     kPipelineSchema));
+
+  for (std::size_t i = 0; i < root.entries.size(); ++i) {
+    const auto& [key, v] = root.entries[i];
+    const SourceLocation& kw = root.key_where[i];
+    if (key == "schema") continue;
+    if (key == "name") spec.name = v.scalar;
+    else if (key == "description") spec.description = v.scalar;
+    else if (key == "seed") {
+      if (!parse_u64(v, spec.seed)) d.add(v.where, "seed must be a non-negative integer");
+    } else if (key == "frames") {
+      std::uint64_t f = 0;
+      if (!parse_u64(v, f)) d.add(v.where, "frames must be a non-negative integer");
+      else spec.frames = f;
+    } else if (key == "execution") {
+      if (!v.is_map()) {
+        d.add(v.where, "'execution' must be a mapping (deterministic, workers)");
+        continue;
+      }
+      for (std::size_t j = 0; j < v.entries.size(); ++j) {
+        const auto& [ek, ev] = v.entries[j];
+        if (ek == "deterministic") {
+          if (!ev.is_scalar() || !parse_bool(ev.scalar, spec.deterministic))
+            d.add(ev.where, "execution.deterministic must be true or false");
+        } else if (ek == "workers") {
+          std::uint64_t w = 0;
+          if (!parse_u64(ev, w) || w < 1 || w > 64) d.add(ev.where, "execution.workers must be in [1, 64]");
+          else spec.workers = int(w);
+        } else {
+          unknown_key(d, v.key_where[j], ek, kExecutionKeys, "'execution'");
+        }
+      }
+    } else if (key == "plugin_paths") {
+      if (!v.is_sequence()) {
+        d.add(v.where, "'plugin_paths' must be a list of folders or plugin files");
+        continue;
+      }
+      for (const auto& item : v.items) {
+        if (!item.is_scalar()) {
+          d.add(item.where, "plugin_paths entries must be paths");
+          continue;
+        }
+        fs::path p(item.scalar);
+        spec.plugin_paths.emplace_back(p.is_absolute() ? p : dir / p, item.where);
+      }
+    } else if (key == "inputs") {
+      if (!v.is_sequence()) {
+        d.add(v.where, "'inputs' must be a list of stream names fed from outside");
+        continue;
+      }
+      for (const auto& item : v.items) {
+        if (item.is_scalar() && !item.scalar.empty()) spec.graph_inputs.push_back(Wire{"", item.scalar, item.where});
+        else d.add(item.where, "'inputs' entries must be stream names");
+      }
+    } else if (key == "stages") {
+      if (!v.is_sequence()) {
+        d.add(v.where, "'stages' must be a list");
+        continue;
+      }
+      for (std::size_t s = 0; s < v.items.size(); ++s) spec.stages.push_back(read_stage_config(v.items[s], s, d));
+    } else {
+      unknown_key(d, kw, key, kTopKeys, "the pipeline");
+    }
+  }
+  if (!root.find("stages")) d.add(top, "missing 'stages'");
+  return spec;
+}
+
+PipelineSpec parse_pipeline_file(const fs::path& file, Diagnostics& d) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) {
+    std::error_code ec;
+    std::string why = fs::exists(file, ec) ? "cannot be read" : "no such file";
+    d.add(SourceLocation{file.string(), 0, 0}, "cannot open pipeline: " + why);
+    PipelineSpec spec;
+    spec.file = file;
+    return spec;
+  }
+  std::stringstream ss;
+  ss << in.rdbuf();
+  fs::path dir = file.parent_path();
+  if (dir.empty()) dir = ".";
+  return parse_pipeline_text(ss.str(), file.string(), dir, d);
+}
+
+void apply_overrides(PipelineSpec& spec, const std::vector<std::string>& sets, Diagnostics& d) {
+  for (std::size_t i = 0; i < sets.size(); ++i) {
+    const std::string& arg = sets[i];
+    std::string label = fmt::format("--set[{}]", i + 1);
+    auto eq = arg.find('=');
+    auto dot = arg.find('.');
+    if (eq == std::string::npos || dot == std::string::npos || dot > eq) {
+      d.add(SourceLocation{label, 1, 1},
+            fmt::format("'{}' is not of the form <stage>.<param>=<value> or <stage>.type=<type>", arg));
+      continue;
+    }
+    std::string stage = arg.substr(0, dot);
+    std::string key = arg.substr(dot + 1, eq - dot - 1);
+    std::string value = arg.substr(eq + 1);
+    SourceLocation key_at{label, 1, int(dot) + 2};
+    SourceLocation value_at{label, 1, int(eq) + 2};
+    StageConfig* target = nullptr;
+    for (auto& st : spec.stages)
+      if (st.name == stage) target = &st;
+    if (!target) {
+      std::vector<std::string> names;
+      for (auto& st : spec.stages) names.push_back(st.name);
+      std::string hint = did_you_mean(stage, names);
+      d.add(SourceLocation{label, 1, 1},
+            fmt::format("no stage named '{}' in {}{}", stage, spec.file.string(),
+                        hint.empty() ? fmt::format(" (stages: {})", fmt::join(names, ", "))
+                                     : fmt::format("; did you mean '{}'?", hint)));
+      continue;
+    }
+    if (key == "type") {
+      target->type = value;
+      target->type_where = value_at;
+      target->type_overridden = true;
+      continue;
+    }
+    if (key.starts_with("params.")) key = key.substr(7);
+    if (key.empty()) {
+      d.add(key_at, "no parameter name given");
+      continue;
+    }
+    ConfigNode node = parse_yaml_value(value, value_at, d);
+    node.where = value_at;
+    bool replaced = false;
+    for (auto& [k, v] : target->params.entries)
+      if (k == key) v = node, replaced = true;
+    if (!replaced) {
+      target->params.entries.emplace_back(key, node);
+      target->params.key_where.push_back(key_at);
+    }
+  }
+}
+
+}  // namespace pnlidar

@@ -1,0 +1,460 @@
+// From a PipelineSpec to a ValidatedPipeline: types, parameters, wiring, schedule.
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "pnlidar/log.h"
+#include "pnlidar/pipeline.h"
+
+namespace pnlidar {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct StageScope {
+  Diagnostics& d;
+  const StageConfig& st;
+  void error(const SourceLocation& where, std::string msg) const {
+    d.add(Diagnostic{where.known() ? where : st.where, st.name, st.type, std::move(msg)});
+  }
+};
+
+bool to_int(const std::string& s, std::int64_t& out) {
+  if (s.empty()) return false;
+  errno = 0;
+  char* end = nullptr;
+  long long v = std::strtoll(s.c_str(), &end, 0);
+  if (errno != 0 || *end != '\0') return false;
+  out = v;
+  return true;
+}
+
+bool to_double(const std::string& s, double& out) {
+  if (s.empty()) return false;
+  if (s == ".inf" || s == "inf") return out = HUGE_VAL, true;
+  if (s == "-.inf" || s == "-inf") return out = -HUGE_VAL, true;
+  errno = 0;
+  char* end = nullptr;
+  double v = std::strtod(s.c_str(), &end);
+  if (errno == ERANGE || *end != '\0') return false;
+  out = v;
+  return true;
+}
+
+bool to_bool(const std::string& s, bool& out) {
+  if (s == "true" || s == "True" || s == "yes" || s == "on") return out = true, true;
+  if (s == "false" || s == "False" || s == "no" || s == "off") return out = false, true;
+  return false;
+}
+
+std::string shown(const ConfigNode& n) {
+  if (n.is_scalar()) return n.scalar;
+  if (n.is_sequence()) {
+    std::string s = "[";
+    for (std::size_t i = 0; i < n.items.size(); ++i) s += (i ? ", " : "") + shown(n.items[i]);
+    return s + "]";
+  }
+  if (n.is_map()) return "{...}";
+  return "null";
+}
+
+// Converts one YAML value to the declared type; an error message when it does not fit.
+std::string convert(const ConfigNode& n, const ParamSpec& spec, const fs::path& base, ParamValue& out) {
+  auto scalar_as = [&](const ConfigNode& s, ParamType t, ParamValue& v) -> std::string {
+    if (!s.is_scalar()) return "expected a single value";
+    switch (t) {
+      case ParamType::Bool: {
+        bool b;
+        if (s.quoted || !to_bool(s.scalar, b)) return "expected true or false";
+        v = b;
+        return {};
+      }
+      case ParamType::Int: {
+        std::int64_t i;
+        if (s.quoted || !to_int(s.scalar, i)) return "expected an integer";
+        v = i;
+        return {};
+      }
+      case ParamType::Double: {
+        double x;
+        if (s.quoted || !to_double(s.scalar, x)) return "expected a number";
+        v = x;
+        return {};
+      }
+      default:
+        v = s.scalar;
+        return {};
+    }
+  };
+  switch (spec.type()) {
+    case ParamType::Bool:
+    case ParamType::Int:
+    case ParamType::Double:
+    case ParamType::String:
+      return scalar_as(n, spec.type(), out);
+    case ParamType::Path: {
+      if (!n.is_scalar() || n.scalar.empty()) return "expected a path";
+      fs::path p(n.scalar);
+      out = (p.is_absolute() ? p : base / p).lexically_normal().string();
+      return {};
+    }
+    case ParamType::StringList:
+    case ParamType::DoubleList:
+    case ParamType::IntList: {
+      if (!n.is_sequence()) return "expected a list, e.g. [a, b]";
+      ParamType elem = spec.type() == ParamType::StringList ? ParamType::String
+                       : spec.type() == ParamType::DoubleList ? ParamType::Double
+                                                              : ParamType::Int;
+      std::vector<std::string> ss;
+      std::vector<double> ds;
+      std::vector<std::int64_t> is;
+      for (const auto& item : n.items) {
+        ParamValue v;
+        if (auto e = scalar_as(item, elem, v); !e.empty()) return "element " + shown(item) + ": " + e;
+        if (elem == ParamType::String) ss.push_back(std::get<std::string>(v));
+        else if (elem == ParamType::Double) ds.push_back(std::get<double>(v));
+        else is.push_back(std::get<std::int64_t>(v));
+      }
+      if (elem == ParamType::String) out = ss;
+      else if (elem == ParamType::Double) out = ds;
+      else out = is;
+      return {};
+    }
+  }
+  return "unsupported type";
+}
+
+void validate_params(ValidatedStage& vs, const PipelineSpec& spec, Diagnostics& d) {
+  const StageConfig& st = vs.config;
+  const Contract& c = vs.info->contract;
+  StageScope scope{d, st};
+  std::vector<std::string> declared;
+  for (const auto& p : c.params()) declared.push_back(p.name());
+  const ConfigNode& given = st.params;
+  for (std::size_t i = 0; i < given.entries.size(); ++i) {
+    const auto& [key, value] = given.entries[i];
+    SourceLocation key_at = i < given.key_where.size() ? given.key_where[i] : value.where;
+    const ParamSpec* p = c.find_param(key);
+    if (!p) {
+      if (st.type_overridden && !key_at.file.starts_with("--set")) {
+        // The stage was swapped from the command line: the file's parameters were for the
+        // old type. Say what is dropped rather than fail the ablation.
+        Logger("pipeline").warn("stage '{}' ({}): ignoring params.{} from {} (not a parameter of {})", st.name,
+                                st.type, key, key_at.str(), st.type);
+        continue;
+      }
+      std::string hint = did_you_mean(key, declared);
+      scope.error(key_at, hint.empty()
+                              ? fmt::format("unknown parameter '{}' (parameters: {})", key,
+                                            declared.empty() ? "none" : fmt::format("{}", fmt::join(declared, ", ")))
+                              : fmt::format("unknown parameter '{}'; did you mean '{}'?", key, hint));
+      continue;
+    }
+    // Paths from --set are relative to where the command runs; from a file, to the file.
+    fs::path base = value.where.file.starts_with("--set") ? fs::current_path() : spec.dir;
+    ParamValue v;
+    if (auto e = convert(value, *p, base, v); !e.empty()) {
+      scope.error(value.where, fmt::format("params.{} = {}; {} ({})", key, shown(value), e, to_string(p->type())));
+      continue;
+    }
+    if (auto e = p->check(v); !e.empty()) {
+      scope.error(value.where, fmt::format("params.{} = {}; {}", key, shown(value), e));
+      continue;
+    }
+    vs.params.set(key, Params::Entry{std::move(v), value.where, false});
+  }
+  for (const auto& p : c.params()) {
+    if (vs.params.has(p.name()) || given.find(p.name())) continue;
+    if (p.is_required()) {
+      scope.error(st.where, fmt::format("params.{} is required ({}{}{})", p.name(), to_string(p.type()),
+                                        p.unit_text().empty() ? "" : ", " + p.unit_text(),
+                                        p.doc_text().empty() ? "" : ": " + p.doc_text()));
+      continue;
+    }
+    ParamValue v = *p.default_val();
+    if (p.type() == ParamType::Path) {
+      const auto& s = std::get<std::string>(v);
+      if (!s.empty() && fs::path(s).is_relative()) v = (spec.dir / s).lexically_normal().string();
+    }
+    vs.params.set(p.name(), Params::Entry{std::move(v), {}, true});
+  }
+}
+
+void run_validate_hook(ValidatedStage& vs, Diagnostics& d) {
+  if (!vs.info->validate) return;
+  StageScope scope{d, vs.config};
+  std::vector<ParamIssue> issues;
+  detail::Outcome o = vs.info->validate(vs.params, issues);
+  if (!o.ok) scope.error({}, "parameter check failed: " + o.message);
+  for (const auto& issue : issues) {
+    SourceLocation at = vs.config.where;
+    std::string msg = issue.message;
+    if (!issue.param.empty() && vs.params.has(issue.param)) {
+      const auto& e = vs.params.entry(issue.param);
+      if (e.where.known()) at = e.where;
+      msg = fmt::format("params.{} = {}; {}", issue.param, to_string(e.value), issue.message);
+    }
+    scope.error(at, msg);
+  }
+}
+
+}  // namespace
+
+ValidatedPipeline validate_pipeline(PipelineSpec spec, const StageRegistry& registry, Diagnostics& d) {
+  ValidatedPipeline vp;
+  std::vector<std::string> known_types = registry.type_names();
+  std::map<std::string, std::size_t> names;
+
+  std::vector<ValidatedStage> stages;
+  for (const auto& st : spec.stages) {
+    StageScope scope{d, st};
+    if (auto [it, fresh] = names.emplace(st.name, stages.size()); !fresh) {
+      scope.error(st.where, fmt::format("a stage named '{}' already exists (at {})", st.name,
+                                        spec.stages[it->second].where.str()));
+    }
+    ValidatedStage vs;
+    vs.config = st;
+    vs.info = registry.find(st.type);
+    if (!vs.info) {
+      if (st.type.empty()) continue;
+      std::string hint = did_you_mean(st.type, known_types);
+      std::string msg = fmt::format("unknown stage type '{}'", st.type);
+      if (!hint.empty()) msg += fmt::format("; did you mean '{}'?", hint);
+      else if (!known_types.empty())
+        msg += " (run 'pnlidar plugins' to list the stage types; check the plugin search path)";
+      if (!registry.load_errors().empty())
+        msg += fmt::format(" [{} plugin problem(s) reported above]", registry.load_errors().size());
+      // Keep the stage with a null type so that wiring errors elsewhere still show.
+      StageConfig copy = st;
+      copy.type.clear();
+      d.add(Diagnostic{st.type_where.known() ? st.type_where : st.where, st.name, {}, msg});
+      stages.push_back(ValidatedStage{nullptr, st, {}, {}, {}, {}});
+      continue;
+    }
+    validate_params(vs, spec, d);
+    run_validate_hook(vs, d);
+    stages.push_back(std::move(vs));
+  }
+
+  // Streams: graph inputs, then every output in file order.
+  std::map<std::string, int> stream_index;
+  auto add_stream = [&](StreamInfo info) {
+    int idx = int(vp.streams.size());
+    stream_index.emplace(info.name, idx);
+    vp.streams.push_back(std::move(info));
+    return idx;
+  };
+  std::map<int, SourceLocation> produced_at;
+  for (const auto& w : spec.graph_inputs) {
+    if (stream_index.count(w.stream)) {
+      d.add(w.where, fmt::format("graph input '{}' is listed twice", w.stream));
+      continue;
+    }
+    int idx = add_stream(StreamInfo{w.stream, std::string(kAnyPayload), -1, {}});
+    produced_at[idx] = w.where;
+    vp.graph_inputs.push_back(idx);
+  }
+  for (std::size_t si = 0; si < stages.size(); ++si) {
+    ValidatedStage& vs = stages[si];
+    if (!vs.info) continue;
+    const StageConfig& st = vs.config;
+    StageScope scope{d, st};
+    const Contract& c = vs.info->contract;
+    std::vector<std::string> port_names;
+    for (const auto& p : c.outputs()) port_names.push_back(p.name);
+    for (const auto& w : st.outputs)
+      if (!c.find_output(w.port)) {
+        std::string hint = did_you_mean(w.port, port_names);
+        scope.error(w.where, fmt::format("'{}' has no output '{}'{}", st.type, w.port,
+                                         hint.empty() ? fmt::format(" (outputs: {})", port_names.empty() ? "none" : fmt::format("{}", fmt::join(port_names, ", ")))
+                                                      : fmt::format("; did you mean '{}'?", hint)));
+      }
+    for (const auto& port : c.outputs()) {
+      std::string stream = st.name + "." + port.name;
+      SourceLocation at = st.where;
+      for (const auto& w : st.outputs)
+        if (w.port == port.name) stream = w.stream, at = w.where;
+      if (auto it = stream_index.find(stream); it != stream_index.end()) {
+        const StreamInfo& first = vp.streams[std::size_t(it->second)];
+        std::string by = first.producer < 0 ? "the graph's inputs"
+                                            : fmt::format("stage '{}' (output '{}', at {})",
+                                                          stages[std::size_t(first.producer)].config.name,
+                                                          first.producer_port, produced_at[it->second].str());
+        scope.error(at, fmt::format("stream '{}' has two producers: output '{}' here and {}", stream, port.name, by));
+        vs.output_streams.push_back(it->second);
+        continue;
+      }
+      int idx = add_stream(StreamInfo{stream, port.type, int(si), port.name});
+      produced_at[idx] = at;
+      vs.output_streams.push_back(idx);
+    }
+  }
+
+  // Inputs: each bound to an existing stream of a matching type.
+  std::vector<std::string> stream_names;
+  for (const auto& s : vp.streams) stream_names.push_back(s.name);
+  std::vector<std::set<int>> deps(stages.size());
+  for (std::size_t si = 0; si < stages.size(); ++si) {
+    ValidatedStage& vs = stages[si];
+    if (!vs.info) continue;
+    const StageConfig& st = vs.config;
+    StageScope scope{d, st};
+    const Contract& c = vs.info->contract;
+    std::vector<std::string> port_names;
+    for (const auto& p : c.inputs()) port_names.push_back(p.name);
+    for (const auto& w : st.inputs)
+      if (!c.find_input(w.port)) {
+        std::string hint = did_you_mean(w.port, port_names);
+        scope.error(w.where, fmt::format("'{}' has no input '{}'{}", st.type, w.port,
+                                         hint.empty() ? fmt::format(" (inputs: {})", port_names.empty() ? "none" : fmt::format("{}", fmt::join(port_names, ", ")))
+                                                      : fmt::format("; did you mean '{}'?", hint)));
+      }
+    for (const auto& port : c.inputs()) {
+      const Wire* wire = nullptr;
+      for (const auto& w : st.inputs)
+        if (w.port == port.name) wire = &w;
+      if (!wire) {
+        if (!port.optional)
+          scope.error(st.where, fmt::format("input '{}' ({}) is not connected; add inputs: {{{}: <stream>}}",
+                                            port.name, port.type, port.name));
+        vs.input_streams.push_back(-1);
+        continue;
+      }
+      auto it = stream_index.find(wire->stream);
+      if (it == stream_index.end()) {
+        std::string hint = did_you_mean(wire->stream, stream_names);
+        scope.error(wire->where, fmt::format("input '{}' reads stream '{}', which no stage produces{}", port.name,
+                                             wire->stream,
+                                             hint.empty() ? "" : fmt::format("; did you mean '{}'?", hint)));
+        vs.input_streams.push_back(-1);
+        continue;
+      }
+      StreamInfo& s = vp.streams[std::size_t(it->second)];
+      if (s.producer < 0 && s.type == kAnyPayload && port.type != kAnyPayload) s.type = port.type;
+      if (port.type != kAnyPayload && s.type != kAnyPayload && s.type != port.type) {
+        std::string from = s.producer < 0 ? "a graph input"
+                                          : fmt::format("output '{}' of stage '{}'", s.producer_port,
+                                                        stages[std::size_t(s.producer)].config.name);
+        scope.error(wire->where, fmt::format("input '{}' expects {} but stream '{}' carries {} (from {})", port.name,
+                                             port.type, s.name, s.type, from));
+      }
+      if (s.producer >= 0) deps[si].insert(s.producer);
+      vs.input_streams.push_back(it->second);
+    }
+  }
+
+  // Resources: one pipeline-wide name per binding, one type, at most one publisher.
+  std::map<std::string, int> resource_index;
+  std::map<int, std::string> publisher;
+  for (auto& vs : stages) {
+    if (!vs.info) continue;
+    StageScope scope{d, vs.config};
+    const Contract& c = vs.info->contract;
+    for (const auto& w : vs.config.resources)
+      if (!c.find_resource(w.port)) scope.error(w.where, fmt::format("'{}' declares no resource '{}'", vs.config.type, w.port));
+    for (const auto& r : c.resources()) {
+      std::string bound = r.name;
+      SourceLocation at = vs.config.where;
+      for (const auto& w : vs.config.resources)
+        if (w.port == r.name) bound = w.stream, at = w.where;
+      auto [it, fresh] = resource_index.emplace(bound, int(vp.resources.size()));
+      if (fresh) vp.resources.push_back(ResourceInfo{bound, r.type});
+      const ResourceInfo& info = vp.resources[std::size_t(it->second)];
+      if (info.type != r.type)
+        scope.error(at, fmt::format("resource '{}' is {} here but {} elsewhere", bound, r.type, info.type));
+      if (r.publishes) {
+        if (auto p = publisher.find(it->second); p != publisher.end())
+          scope.error(at, fmt::format("resource '{}' already has a publisher: stage '{}'", bound, p->second));
+        else publisher[it->second] = vs.config.name;
+      }
+      vs.resources.push_back(it->second);
+    }
+  }
+
+  // Schedule: Kahn's algorithm, always taking the earliest stage in file order that is ready.
+  std::vector<int> order;
+  std::vector<bool> placed(stages.size(), false);
+  for (bool progress = true; progress;) {
+    progress = false;
+    for (std::size_t si = 0; si < stages.size(); ++si) {
+      if (placed[si]) continue;
+      bool ready = std::all_of(deps[si].begin(), deps[si].end(), [&](int p) { return placed[std::size_t(p)]; });
+      if (!ready) continue;
+      placed[si] = true;
+      order.push_back(int(si));
+      progress = true;
+      break;
+    }
+  }
+  if (order.size() != stages.size()) {
+    // Walk back along dependencies from an unplaced stage until one repeats: that is a cycle.
+    std::size_t start = 0;
+    while (placed[start]) ++start;
+    std::vector<std::size_t> path{start};
+    std::size_t cur = start;
+    for (;;) {
+      std::size_t next = 0;
+      for (int p : deps[cur])
+        if (!placed[std::size_t(p)]) next = std::size_t(p);
+      auto seen = std::find(path.begin(), path.end(), next);
+      if (seen != path.end()) {
+        std::vector<std::string> cycle;
+        for (auto it = path.end(); it != seen;) cycle.push_back(stages[*--it].config.name);
+        cycle.push_back(cycle.front());  // data flows producer -> consumer, back to the start
+        d.add(Diagnostic{stages[next].config.where, stages[next].config.name, stages[next].config.type,
+                         fmt::format("the stream graph has a cycle: {}", fmt::join(cycle, " -> "))});
+        break;
+      }
+      path.push_back(next);
+      cur = next;
+    }
+  }
+  // Remap producer indices to schedule positions.
+  std::vector<int> position(stages.size(), -1);
+  for (std::size_t i = 0; i < order.size(); ++i) position[std::size_t(order[i])] = int(i);
+  for (auto& s : vp.streams)
+    if (s.producer >= 0) s.producer = position[std::size_t(s.producer)];
+  for (int i : order) vp.stages.push_back(std::move(stages[std::size_t(i)]));
+  vp.spec = std::move(spec);
+  return vp;
+}
+
+namespace {
+ValidatedPipeline finish_loading(PipelineSpec spec, Diagnostics d, const LoadOptions& options, StageRegistry& registry) {
+  apply_overrides(spec, options.sets, d);
+  std::size_t known_errors = registry.load_errors().size();
+  if (options.default_plugins) registry.load_default_plugins();
+  for (const auto& p : options.plugin_paths) registry.load_path(p, SourceLocation{"--plugin-path", 0, 0});
+  for (const auto& [p, where] : spec.plugin_paths) registry.load_path(p, where);
+  const auto& load_errors = registry.load_errors().items();
+  for (std::size_t i = known_errors; i < load_errors.size(); ++i) d.add(load_errors[i]);
+  ValidatedPipeline vp = validate_pipeline(std::move(spec), registry, d);
+  if (!d.empty()) throw ConfigError(std::move(d));
+  return vp;
+}
+}  // namespace
+
+ValidatedPipeline load_pipeline(const fs::path& file, const LoadOptions& options, StageRegistry& registry) {
+  Diagnostics d;
+  PipelineSpec spec = parse_pipeline_file(file, d);
+  if (!d.empty() && spec.stages.empty()) throw ConfigError(std::move(d));
+  return finish_loading(std::move(spec), std::move(d), options, registry);
+}
+
+ValidatedPipeline load_pipeline_text(const std::string& text, const std::string& file_label,
+                                     const LoadOptions& options, StageRegistry& registry) {
+  Diagnostics d;
+  PipelineSpec spec = parse_pipeline_text(text, file_label, fs::current_path(), d);
+  if (!d.empty() && spec.stages.empty()) throw ConfigError(std::move(d));
+  return finish_loading(std::move(spec), std::move(d), options, registry);
+}
+
+}  // namespace pnlidar

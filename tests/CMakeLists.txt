@@ -1,0 +1,23 @@
+add_subdirectory(fixtures)
+
+add_executable(framework_test
+  framework/loader_test.cpp
+  framework/pipeline_validation_test.cpp
+  framework/executor_test.cpp
+  framework/harness_test.cpp
+  framework/params_test.cpp
+  framework/cli_test.cpp
+  pipelines_validate_test.cpp)
+target_include_directories(framework_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(framework_test PRIVATE pnlidar::framework GTest::gtest_main)
+target_compile_definitions(framework_test PRIVATE
+  PNLIDAR_FIXTURE_DIR="${PNLIDAR_FIXTURE_DIR}"
+  PNLIDAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  PNLIDAR_CLI="$<TARGET_FILE:pnlidar>")
+get_property(_fixtures GLOBAL PROPERTY PNLIDAR_FIXTURE_TARGETS)
+add_dependencies(framework_test pnlidar ${_fixtures})
+gtest_discover_tests(framework_test DISCOVERY_TIMEOUT 60)
+
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/sdk/CMakeLists.txt")
+  add_subdirectory(sdk)
+endif()

@@ -1,0 +1,274 @@
+// The validator: every class of configuration error is caught before any frame runs, all
+// of them at once, each at its exact file:line:col with the stage's name and type.
+
+#include "pnlidar/pipeline.h"
+#include "test_support.h"
+
+namespace pnlidar::test {
+namespace {
+
+Diagnostics problems(const std::string& yaml, std::vector<std::string> sets = {}) {
+  StageRegistry registry;
+  LoadOptions options;
+  options.default_plugins = false;
+  options.plugin_paths = {fixture("good")};
+  options.sets = std::move(sets);
+  try {
+    load_pipeline_text(yaml, "p.yaml", options, registry);
+  } catch (const ConfigError& e) {
+    return e.diagnostics();
+  }
+  return {};
+}
+
+::testing::AssertionResult has(const Diagnostics& d, const std::string& needle) {
+  if (mentions(d, needle)) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "no diagnostic contains\n  " << needle << "\ngot:\n" << d.str();
+}
+
+const char* kHeader = "schema: pnlidar.pipeline/v1\n";
+
+TEST(PipelineValidation, AcceptsAWellFormedPipeline) {
+  Diagnostics d = problems(std::string(kHeader) + R"(name: ok
+stages:
+  - name: src
+    type: fixture.counter
+    outputs: {out: numbers}
+  - name: double
+    type: fixture.scale
+    inputs: {in: numbers}
+    params: {factor: 3}
+)");
+  EXPECT_TRUE(d.empty()) << d.str();
+}
+
+TEST(PipelineValidation, ReportsYamlSyntaxErrorsWithTheirPosition) {
+  Diagnostics d = problems(std::string(kHeader) + "stages:\n  - name: [unclosed\n");
+  ASSERT_FALSE(d.empty());
+  EXPECT_EQ(d.items()[0].where.file, "p.yaml");
+  EXPECT_GT(d.items()[0].where.line, 1);
+  EXPECT_TRUE(has(d, "YAML syntax error"));
+}
+
+TEST(PipelineValidation, RequiresTheSchema) {
+  EXPECT_TRUE(has(problems("stages: []\n"), "p.yaml:1:1: missing 'schema: pnlidar.pipeline/v1'"));
+  EXPECT_TRUE(has(problems("schema: other/v9\nstages: []\n"), "p.yaml:1:9: unsupported schema 'other/v9'"));
+}
+
+TEST(PipelineValidation, SuggestsTheNearestKnownKeyForAnUnknownOne) {
+  Diagnostics d = problems(std::string(kHeader) + R"(stagse: []
+stages:
+  - name: src
+    type: fixture.counter
+    paramz: {count: 1}
+)");
+  EXPECT_TRUE(has(d, "p.yaml:2:1: unknown key 'stagse' in the pipeline; did you mean 'stages'?"));
+  EXPECT_TRUE(has(d, "p.yaml:6:5: stage 'src': unknown key 'paramz' in a stage; did you mean 'params'?"));
+}
+
+TEST(PipelineValidation, SuggestsTheNearestStageTypeForAnUnknownOne) {
+  Diagnostics d = problems(std::string(kHeader) + R"(stages:
+  - name: src
+    type: fixture.countr
+)");
+  EXPECT_TRUE(has(d, "p.yaml:4:11: stage 'src': unknown stage type 'fixture.countr'; did you mean 'fixture.counter'?"));
+}
+
+TEST(PipelineValidation, ChecksParameterTypesRangesChoicesAndNames) {
+  Diagnostics d = problems(std::string(kHeader) + R"(stages:
+  - name: src
+    type: fixture.counter
+    params: {count: many}
+  - name: s1
+    type: fixture.scale
+    inputs: {in: src.out}
+    params:
+      factor: -1
+      mode: divide
+      factr: 2
+)");
+  EXPECT_TRUE(has(d, "p.yaml:5:21: stage 'src' (fixture.counter): params.count = many; expected an integer (int)"));
+  EXPECT_TRUE(has(d, "p.yaml:10:15: stage 's1' (fixture.scale): params.factor = -1; must be > 0"));
+  EXPECT_TRUE(has(d, "p.yaml:11:13: stage 's1' (fixture.scale): params.mode = divide; must be one of: multiply, add"));
+  EXPECT_TRUE(has(d, "p.yaml:12:7: stage 's1' (fixture.scale): unknown parameter 'factr'; did you mean 'factor'?"));
+  EXPECT_EQ(d.size(), 4u) << d.str();
+}
+
+TEST(PipelineValidation, ReportsMissingRequiredParametersAndCrossFieldRules) {
+  Diagnostics d = problems(std::string(kHeader) + R"(stages:
+  - name: src
+    type: fixture.counter
+  - name: w
+    type: fixture.window
+    inputs: {in: src.out}
+    params: {low: 1}
+  - name: w2
+    type: fixture.window
+    inputs: {in: src.out}
+    params: {low: 5, high: 2}
+)");
+  EXPECT_TRUE(has(d, "p.yaml:5:5: stage 'w' (fixture.window): params.high is required (double: upper bound)"));
+  EXPECT_TRUE(has(d, "p.yaml:12:28: stage 'w2' (fixture.window): params.high = 2; must be greater than low"));
+}
+
+TEST(PipelineValidation, CatchesAStreamNobodyProduces) {
+  Diagnostics d = problems(std::string(kHeader) + R"(stages:
+  - name: src
+    type: fixture.counter
+    outputs: {out: numbers}
+  - name: s
+    type: fixture.scale
+    inputs: {in: numbrs}
+)");
+  EXPECT_TRUE(has(d, "p.yaml:8:18: stage 's' (fixture.scale): input 'in' reads stream 'numbrs', which no stage "
+                     "produces; did you mean 'numbers'?"));
+}
+
+TEST(PipelineValidation, CatchesAnUnconnectedRequiredInput) {
+  Diagnostics d = problems(std::string(kHeader) + R"(stages:
+  - name: s
+    type: fixture.scale
+)");
+  EXPECT_TRUE(has(d, "p.yaml:3:5: stage 's' (fixture.scale): input 'in' (fixture.Number) is not connected"));
+}
+
+TEST(PipelineValidation, CatchesTwoProducersOfOneStream) {
+  Diagnostics d = problems(std::string(kHeader) + R"(stages:
+  - name: a
+    type: fixture.counter
+    outputs: {out: numbers}
+  - name: b
+    type: fixture.counter
+    outputs: {out: numbers}
+)");
+  EXPECT_TRUE(has(d, "p.yaml:8:20: stage 'b' (fixture.counter): stream 'numbers' has two producers: output 'out' "
+                     "here and stage 'a' (output 'out', at p.yaml:5:20)"));
+}
+
+TEST(PipelineValidation, CatchesATypeMismatchBetweenPorts) {
+  Diagnostics d = problems(std::string(kHeader) + R"(stages:
+  - name: words
+    type: fixture.text
+  - name: s
+    type: fixture.scale
+    inputs: {in: words.out}
+)");
+  EXPECT_TRUE(has(d, "p.yaml:7:18: stage 's' (fixture.scale): input 'in' expects fixture.Number but stream "
+                     "'words.out' carries fixture.Text (from output 'out' of stage 'words')"));
+}
+
+TEST(PipelineValidation, CatchesACycleAndNamesItsStages) {
+  Diagnostics d = problems(std::string(kHeader) + R"(stages:
+  - name: src
+    type: fixture.counter
+  - name: x
+    type: fixture.add
+    inputs: {a: src.out, b: y.out}
+  - name: y
+    type: fixture.scale
+    inputs: {in: x.out}
+)");
+  EXPECT_TRUE(has(d, "stage 'x' (fixture.add): the stream graph has a cycle: y -> x -> y"));
+}
+
+TEST(PipelineValidation, CollectsEveryErrorBeforeFailing) {
+  Diagnostics d = problems(std::string(kHeader) + R"(colour: red
+stages:
+  - name: a
+    type: fixture.nope
+  - name: b
+    type: fixture.scale
+    inputs: {in: missing}
+    params: {factor: 0}
+)");
+  EXPECT_GE(d.size(), 4u) << d.str();
+}
+
+TEST(PipelineValidation, SubstitutesEnvironmentVariables) {
+  ::setenv("PNLIDAR_TEST_FACTOR", "-4", 1);
+  Diagnostics d = problems(std::string(kHeader) + R"(stages:
+  - name: src
+    type: fixture.counter
+  - name: s
+    type: fixture.scale
+    inputs: {in: src.out}
+    params: {factor: "${PNLIDAR_TEST_FACTOR}", mode: "${PNLIDAR_TEST_UNSET_MODE:-add}"}
+)");
+  ::unsetenv("PNLIDAR_TEST_FACTOR");
+  // The substituted text is checked like any other value, at the place it came from.
+  EXPECT_TRUE(has(d, "p.yaml:8:22: stage 's' (fixture.scale): params.factor = -4; expected a number"));
+  Diagnostics unset = problems(std::string(kHeader) + "name: ${PNLIDAR_TEST_NOT_SET}\nstages: []\n");
+  EXPECT_TRUE(has(unset, "p.yaml:2:7: environment variable 'PNLIDAR_TEST_NOT_SET' is not set"));
+}
+
+TEST(PipelineValidation, OverridesFromTheCommandLineAreCheckedWithTheirOwnLocation) {
+  std::string yaml = std::string(kHeader) + R"(stages:
+  - name: src
+    type: fixture.counter
+  - name: s
+    type: fixture.scale
+    inputs: {in: src.out}
+)";
+  EXPECT_TRUE(problems(yaml, {"s.factor=3", "s.params.mode=add"}).empty());
+  Diagnostics d = problems(yaml, {"s.factor=-1", "t.factor=1", "s.fctor=2", "nonsense"});
+  EXPECT_TRUE(has(d, "--set[1]:1:10: stage 's' (fixture.scale): params.factor = -1; must be > 0"));
+  EXPECT_TRUE(has(d, "--set[2]:1:1: no stage named 't' in p.yaml; did you mean 's'?"));
+  EXPECT_TRUE(has(d, "--set[3]:1:3: stage 's' (fixture.scale): unknown parameter 'fctor'; did you mean 'factor'?"));
+  EXPECT_TRUE(has(d, "--set[4]:1:1: 'nonsense' is not of the form <stage>.<param>=<value>"));
+}
+
+TEST(PipelineValidation, SwappingAStageTypeFromTheCommandLineDropsTheOldTypesParameters) {
+  std::string yaml = std::string(kHeader) + R"(stages:
+  - name: src
+    type: fixture.counter
+  - name: s
+    type: fixture.scale
+    inputs: {in: src.out}
+    params: {factor: 3}
+  - name: m
+    type: fixture.sum
+    inputs: {in: s.out}
+)";
+  // fixture.window has no 'factor' but needs low/high: the swap is an ablation lever.
+  EXPECT_TRUE(problems(yaml, {"s.type=fixture.window", "s.low=0", "s.high=10"}).empty());
+  Diagnostics d = problems(yaml, {"s.type=fixture.windw"});
+  EXPECT_TRUE(has(d, "--set[1]:1:8: stage 's': unknown stage type 'fixture.windw'; did you mean 'fixture.window'?"));
+}
+
+TEST(PipelineValidation, SchedulesStagesTopologicallyKeepingFileOrderForTies) {
+  StageRegistry registry;
+  LoadOptions options;
+  options.default_plugins = false;
+  options.plugin_paths = {fixture("good")};
+  auto vp = load_pipeline_text(std::string(kHeader) + R"(stages:
+  - name: sum
+    type: fixture.sum
+    inputs: {in: b.out}
+  - name: b
+    type: fixture.scale
+    inputs: {in: a.out}
+  - name: a
+    type: fixture.counter
+  - name: other
+    type: fixture.counter
+)",
+                               "p.yaml", options, registry);
+  std::vector<std::string> order;
+  for (const auto& s : vp.stages) order.push_back(s.config.name);
+  EXPECT_EQ(order, (std::vector<std::string>{"a", "b", "sum", "other"}));
+}
+
+TEST(PipelineValidation, ReadsPipelineFilesAndNamesAMissingOne) {
+  StageRegistry registry;
+  LoadOptions options;
+  options.default_plugins = false;
+  try {
+    load_pipeline("/no/such/pipeline.yaml", options, registry);
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_TRUE(has(e.diagnostics(), "/no/such/pipeline.yaml: cannot open pipeline: no such file"));
+  }
+}
+
+}  // namespace
+}  // namespace pnlidar::test

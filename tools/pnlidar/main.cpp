@@ -1,0 +1,63 @@
+// pnlidar: list, describe, validate and run pipelines of plugin stages.
+
+#include <CLI/CLI.hpp>
+
+#include "commands.h"
+#include "pnlidar/log.h"
+#include "pnlidar/version.h"
+
+int main(int argc, char** argv) {
+  using namespace pnlidar::cli;
+  CLI::App app{"pnlidar: online learning of 3D LiDAR human detection, as pipelines of plugin stages"};
+  app.set_version_flag("--version", PNLIDAR_VERSION_STRING);
+  app.require_subcommand(1);
+  CommonOptions common;
+  std::string level = "info";
+  app.add_option("--plugin-path", common.plugin_paths, "Extra plugin folder or file (repeatable)");
+  app.add_option("--log-level", level, "debug, info, warn, error or off")
+      ->check(CLI::IsMember({"debug", "info", "warn", "error", "off"}));
+
+  bool json = false;
+  auto* plugins = app.add_subcommand("plugins", "List every stage type with its category, library and summary");
+  plugins->add_flag("--json", json, "Machine-readable output");
+
+  std::string type;
+  auto* describe = app.add_subcommand("describe", "Show a stage type's ports and parameters");
+  describe->add_option("type", type, "Stage type, e.g. clustering.adaptive")->required();
+  describe->add_flag("--json", json, "Machine-readable output");
+
+  RunOptions run;
+  auto* validate = app.add_subcommand("validate", "Check a pipeline without running it");
+  validate->add_option("pipeline", run.pipeline, "Pipeline YAML file")->required();
+  validate->add_option("--set", run.sets, "Override: <stage>.<param>=<value> or <stage>.type=<type>");
+
+  auto* runcmd = app.add_subcommand("run", "Run a pipeline");
+  runcmd->add_option("pipeline", run.pipeline, "Pipeline YAML file")->required();
+  runcmd->add_option("--set", run.sets, "Override: <stage>.<param>=<value> or <stage>.type=<type>");
+  runcmd->add_option("--output,-o", run.output, "Folder for metrics.json, timings.json and sink outputs");
+  runcmd->add_option("--frames,-n", run.frames, "Stop after this many frames");
+  runcmd->add_flag("--quiet,-q", run.quiet, "No progress bar or summary");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int code = app.exit(e);
+    return code == 0 ? kExitOk : kExitConfig;
+  }
+  pnlidar::LogLevel lv;
+  pnlidar::parse_log_level(level, lv);
+  if (run.quiet && lv < pnlidar::LogLevel::Warn) lv = pnlidar::LogLevel::Warn;
+  pnlidar::set_log_level(lv);
+
+  try {
+    if (*plugins) return list_plugins(common, json);
+    if (*describe) return describe_stage(common, type, json);
+    if (*validate) return validate_pipeline_file(common, run.pipeline, run.sets);
+    if (*runcmd) return run_pipeline(common, run);
+  } catch (const std::exception& e) {
+    // Every command handles its own errors; this is the last line of defence.
+    std::fprintf(stderr, "pnlidar: %s\n", e.what());
+    return kExitRuntime;
+  }
+  return kExitConfig;
+}

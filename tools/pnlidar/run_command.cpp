@@ -1,0 +1,126 @@
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include "commands.h"
+#include "pnlidar/executor.h"
+#include "pnlidar/pipeline.h"
+#include "pnlidar/registry.h"
+#include "progress.h"
+
+namespace pnlidar::cli {
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+extern "C" void on_signal(int) {
+  // First Ctrl-C: finish the frame, close every stage, write the outputs. Second: leave now.
+  if (g_stop.exchange(true)) std::_Exit(130);
+}
+
+void print_metrics(const nlohmann::json& metrics) {
+  for (auto it = metrics.begin(); it != metrics.end(); ++it) {
+    std::string line = fmt::format("  {} ({}):", it.key(), it.value().value("kind", "?"));
+    for (auto f = it.value().begin(); f != it.value().end(); ++f) {
+      if (f.value().is_number_float()) line += fmt::format(" {}={:.4g}", f.key(), f.value().get<double>());
+      else if (f.value().is_number()) line += fmt::format(" {}={}", f.key(), f.value().dump());
+    }
+    std::cout << line << "\n";
+  }
+}
+
+void print_summary(const ValidatedPipeline& vp, const RunReport& r, const std::filesystem::path& output) {
+  const char* how = r.outcome == RunReport::Outcome::Completed ? "completed"
+                    : r.outcome == RunReport::Outcome::Stopped ? "stopped"
+                                                               : "FAILED";
+  double fps = r.wall_s > 0 ? double(r.frames) / r.wall_s : 0.0;
+  std::cout << fmt::format("\n{}: {} after {} frames in {:.2f} s ({:.1f} frames/s)\n",
+                           vp.spec.name.empty() ? vp.spec.file.string() : vp.spec.name, how, r.frames, r.wall_s, fps);
+  std::size_t width = 5;
+  for (const auto& t : r.timings) width = std::max(width, t.name.size());
+  std::cout << fmt::format("\n  {:<{}}  {:<24} {:>7} {:>9} {:>9} {:>9}\n", "stage", width, "type", "calls", "mean ms",
+                           "median", "p95");
+  for (const auto& t : r.timings)
+    std::cout << fmt::format("  {:<{}}  {:<24} {:>7} {:>9.3f} {:>9.3f} {:>9.3f}\n", t.name, width, t.type, t.calls,
+                             t.mean_ms, t.median_ms, t.p95_ms);
+  if (!r.metrics.empty()) {
+    std::cout << "\nmetrics:\n";
+    print_metrics(r.metrics);
+  }
+  if (!output.empty())
+    std::cout << fmt::format("\nwrote {}/metrics.json and {}/timings.json\n", output.string(), output.string());
+}
+
+}  // namespace
+
+int run_pipeline(const CommonOptions& common, const RunOptions& options) {
+  StageRegistry registry;
+  LoadOptions load;
+  load.sets = options.sets;
+  load.plugin_paths = common.plugin_paths;
+  std::optional<ValidatedPipeline> vp;
+  try {
+    vp = load_pipeline(options.pipeline, load, registry);
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "%s\n%s: %zu error(s); nothing ran\n", e.what(), options.pipeline.string().c_str(),
+                 e.diagnostics().size());
+    return kExitConfig;
+  }
+  if (!options.output.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(options.output, ec);
+    if (ec) {
+      std::fprintf(stderr, "%s: cannot create the output folder: %s\n", options.output.string().c_str(),
+                   ec.message().c_str());
+      return kExitConfig;
+    }
+  }
+
+  ProgressBar bar(!options.quiet && ::isatty(STDERR_FILENO));
+  std::optional<std::uint64_t> limit = options.frames ? options.frames : vp->spec.frames;
+  ExecutorOptions exec;
+  exec.output_dir = options.output;
+  exec.max_frames = options.frames;
+  exec.stop = &g_stop;
+  exec.on_frame = [&](const Progress& p) {
+    std::uint64_t expected = p.expected;
+    if (limit && (expected == 0 || *limit < expected)) expected = *limit;
+    bar.update(p.frames, expected);
+  };
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+
+  Executor executor(std::move(*vp), exec);
+  RunReport report = executor.run();
+  bar.finish();
+
+  if (!options.output.empty()) {
+    try {
+      write_run_outputs(report, options.output);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "pnlidar: %s\n", e.what());
+      return kExitRuntime;
+    }
+  }
+  if (!options.quiet) print_summary(executor.pipeline(), report, options.output);
+  switch (report.outcome) {
+    case RunReport::Outcome::Completed:
+    case RunReport::Outcome::Stopped:
+      return kExitOk;
+    case RunReport::Outcome::ConfigError:
+      std::fprintf(stderr, "%s\n%s: nothing ran\n", report.error.c_str(), options.pipeline.string().c_str());
+      return kExitConfig;
+    case RunReport::Outcome::RuntimeError:
+      std::fprintf(stderr, "%s\n", report.error.c_str());
+      return kExitRuntime;
+  }
+  return kExitRuntime;
+}
+
+}  // namespace pnlidar::cli
