@@ -35,14 +35,17 @@ find_package(Boost 1.74 REQUIRED COMPONENTS headers)
 
 include(PnlidarPlugin)
 
-add_subdirectory(framework)
-add_subdirectory(tools/pnlidar)
-add_subdirectory(plugins)
-
+# Before the plugins: each plugin folder registers its own tests.
 if(PNLIDAR_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
+endif()
+
+add_subdirectory(framework)
+add_subdirectory(tools/pnlidar)
+add_subdirectory(plugins)
+if(PNLIDAR_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 

@@ -26,13 +26,13 @@ std::uint64_t stage_seed(std::uint64_t pipeline_seed, const std::string& name) {
   return z ^ (z >> 31);
 }
 
-StageTiming summarise(const StageRuntime& rt) {
+StageTiming summarise(std::string name, std::string type, const std::vector<float>& durations_ms) {
   StageTiming t;
-  t.name = rt.name();
-  t.type = rt.type();
-  t.calls = rt.durations_ms.size();
-  if (rt.durations_ms.empty()) return t;
-  std::vector<float> v = rt.durations_ms;
+  t.name = std::move(name);
+  t.type = std::move(type);
+  t.calls = durations_ms.size();
+  if (durations_ms.empty()) return t;
+  std::vector<float> v = durations_ms;
   std::sort(v.begin(), v.end());
   double total = 0;
   for (float x : v) total += x;
@@ -89,6 +89,7 @@ class ExecutorImpl {
   std::vector<std::unique_ptr<StageContext>> contexts;
   std::uint64_t frames = 0;
   std::uint64_t expected_frames = 0;
+  std::vector<float> frame_ms;  // whole-frame latency, every stage included
   bool opened = false, closed = false;
   nlohmann::json metrics = nlohmann::json::object();
 };
@@ -156,6 +157,7 @@ bool Executor::tick(const std::vector<std::pair<std::string, Packet>>& inputs) {
     }
     if (!found) throw RuntimeError(fmt::format("'{}' is not a graph input of this pipeline", name));
   }
+  auto frame_start = Clock::now();
   I.commit_resources();
   const std::uint64_t index = I.frames;
   for (std::size_t i = 0; i < I.runtimes.size(); ++i) {
@@ -182,6 +184,7 @@ bool Executor::tick(const std::vector<std::pair<std::string, Packet>>& inputs) {
     }
   }
   ++I.frames;
+  I.frame_ms.push_back(std::chrono::duration<float, std::milli>(Clock::now() - frame_start).count());
   if (I.options.on_frame) {
     // Elapsed time is the caller's to measure; progress reports count and expectation.
     I.options.on_frame(Progress{I.frames, I.expected_frames, 0.0});
@@ -242,9 +245,11 @@ void Executor::close() {
 
 std::vector<StageTiming> Executor::timings() const {
   std::vector<StageTiming> out;
-  for (const auto& rt : impl_->runtimes) out.push_back(summarise(*rt));
+  for (const auto& rt : impl_->runtimes) out.push_back(summarise(rt->name(), rt->type(), rt->durations_ms));
   return out;
 }
+
+StageTiming Executor::frame_timing() const { return summarise("frame", "", impl_->frame_ms); }
 
 RunReport Executor::run() {
   auto& I = *impl_;
@@ -254,6 +259,7 @@ RunReport Executor::run() {
     report.frames = I.frames;
     report.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
     report.timings = timings();
+    report.frame_timing = frame_timing();
     report.metrics = I.metrics;
   };
   try {

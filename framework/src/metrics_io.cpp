@@ -46,15 +46,21 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
   }
 }
 
+namespace {
+nlohmann::json timing_json(const StageTiming& t) {
+  nlohmann::json j = {{"calls", t.calls},   {"mean_ms", t.mean_ms}, {"median_ms", t.median_ms},
+                      {"p95_ms", t.p95_ms}, {"max_ms", t.max_ms},   {"total_ms", t.total_ms}};
+  if (!t.type.empty()) j["type"] = t.type;
+  return j;
+}
+}  // namespace
+
 nlohmann::json timings_json(const RunReport& report) {
   nlohmann::json stages = nlohmann::json::object();
-  for (const auto& t : report.timings) {
-    stages[t.name] = {{"type", t.type},       {"calls", t.calls},         {"mean_ms", t.mean_ms},
-                      {"median_ms", t.median_ms}, {"p95_ms", t.p95_ms}, {"max_ms", t.max_ms},
-                      {"total_ms", t.total_ms}};
-  }
+  for (const auto& t : report.timings) stages[t.name] = timing_json(t);
   double fps = report.wall_s > 0 ? double(report.frames) / report.wall_s : 0.0;
-  return {{"frames", report.frames}, {"wall_s", report.wall_s}, {"frames_per_s", fps}, {"stages", stages}};
+  return {{"frames", report.frames}, {"wall_s", report.wall_s}, {"frames_per_s", fps},
+          {"frame", timing_json(report.frame_timing)}, {"stages", stages}};
 }
 
 void write_run_outputs(const RunReport& report, const std::filesystem::path& dir) {

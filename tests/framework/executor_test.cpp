@@ -83,6 +83,10 @@ TEST(Executor, RecordsPerStageTimings) {
   EXPECT_EQ(j["stages"]["x3"]["type"], "fixture.scale");
   EXPECT_EQ(j["stages"]["x3"]["calls"], 4);
   EXPECT_TRUE(j["stages"]["x3"].contains("median_ms"));
+  EXPECT_EQ(j["frame"]["calls"], 4);
+  double stage_sum = 0;
+  for (const auto& t : r.timings) stage_sum += t.total_ms;
+  EXPECT_GE(r.frame_timing.total_ms, stage_sum);  // a frame includes all of its stages
 }
 
 TEST(Executor, StopsAtTheFrameLimit) {

@@ -42,6 +42,9 @@ void print_summary(const ValidatedPipeline& vp, const RunReport& r, const std::f
   double fps = r.wall_s > 0 ? double(r.frames) / r.wall_s : 0.0;
   std::cout << fmt::format("\n{}: {} after {} frames in {:.2f} s ({:.1f} frames/s)\n",
                            vp.spec.name.empty() ? vp.spec.file.string() : vp.spec.name, how, r.frames, r.wall_s, fps);
+  if (r.frame_timing.calls > 0)
+    std::cout << fmt::format("frame latency: median {:.3f} ms, p95 {:.3f} ms, max {:.3f} ms\n",
+                             r.frame_timing.median_ms, r.frame_timing.p95_ms, r.frame_timing.max_ms);
   std::size_t width = 5;
   for (const auto& t : r.timings) width = std::max(width, t.name.size());
   std::cout << fmt::format("\n  {:<{}}  {:<24} {:>7} {:>9} {:>9} {:>9}\n", "stage", width, "type", "calls", "mean ms",

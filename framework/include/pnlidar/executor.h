@@ -46,6 +46,7 @@ struct RunReport {
   std::uint64_t frames = 0;
   double wall_s = 0;
   std::vector<StageTiming> timings;  // in schedule order
+  StageTiming frame_timing;          // whole frames: what a robot waits for each scan
   nlohmann::json metrics = nlohmann::json::object();  // evaluator instance -> its metrics
   bool ok() const { return outcome == Outcome::Completed || outcome == Outcome::Stopped; }
 };
@@ -83,6 +84,7 @@ class PNLIDAR_API Executor {
 
   std::uint64_t frames_done() const;
   std::vector<StageTiming> timings() const;
+  StageTiming frame_timing() const;
   nlohmann::json metrics() const;  // valid after close()
   const ValidatedPipeline& pipeline() const;
 
@@ -90,7 +92,8 @@ class PNLIDAR_API Executor {
   std::unique_ptr<ExecutorImpl> impl_;
 };
 
-// {"frames": N, "wall_s": x, "stages": {"<instance>": {"type", "calls", "mean_ms", ...}}}
+// {"frames": N, "wall_s": x, "frames_per_s": f, "frame": {"mean_ms", ...},
+//  "stages": {"<instance>": {"type", "calls", "mean_ms", "median_ms", "p95_ms", ...}}}
 PNLIDAR_API nlohmann::json timings_json(const RunReport& report);
 // Writes <dir>/metrics.json and <dir>/timings.json, each atomically (temporary + rename).
 PNLIDAR_API void write_run_outputs(const RunReport& report, const std::filesystem::path& dir);
