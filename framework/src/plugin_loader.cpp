@@ -88,6 +88,8 @@ StageRegistry::~StageRegistry() = default;
 fs::path StageRegistry::builtin_plugin_dir() {
   // The framework library's own location, whichever executable loaded it.
   fs::path self = boost::dll::this_line_location();
+  std::error_code ec;
+  if (fs::path canonical = fs::weakly_canonical(self, ec); !ec) self = canonical;
   return self.parent_path() / PNLIDAR_PLUGIN_SUBDIR;
 }
 

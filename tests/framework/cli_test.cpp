@@ -132,6 +132,12 @@ TEST(Cli, ConfigurationErrorsExitWithTwoAndRunNothing) {
   EXPECT_EQ(cli("frobnicate").code, 2);
 }
 
+TEST(Cli, AcceptsGlobalOptionsAfterTheCommand) {
+  std::string cmd = std::string(PNLIDAR_CLI) + " describe fixture.add --plugin-path " + fixture("good").string() +
+                    " > /dev/null 2>&1";
+  EXPECT_EQ(std::system(cmd.c_str()), 0);
+}
+
 TEST(Cli, RefusesABrokenPluginWithAClearMessage) {
   Result r = cli("--plugin-path " + fixture("abi_mismatch").string() + " validate " + pipeline("sum.yaml"));
   EXPECT_EQ(r.code, 2) << r.out;

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   CLI::App app{"pnlidar: online learning of 3D LiDAR human detection, as pipelines of plugin stages"};
   app.set_version_flag("--version", PNLIDAR_VERSION_STRING);
   app.require_subcommand(1);
+  app.fallthrough();  // --plugin-path and --log-level work after the command too
   CommonOptions common;
   std::string level = "info";
   app.add_option("--plugin-path", common.plugin_paths, "Extra plugin folder or file (repeatable)");
