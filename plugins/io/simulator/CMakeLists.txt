@@ -1,0 +1,15 @@
+# sources.simulator: the built-in ray-cast LiDAR simulator as a pipeline source.
+add_subdirectory(core)
+# The core is linked into the plugin: keep its symbols private to it.
+set_target_properties(pnlidar_simulator_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+pnlidar_add_plugin(io_simulator SOURCES simulator_stage.cpp LIBRARIES pnlidar::simulator_core)
+
+if(PNLIDAR_BUILD_TESTS)
+  add_executable(simulator_stage_test tests/simulator_stage_test.cpp)
+  target_link_libraries(simulator_stage_test PRIVATE pnlidar::framework GTest::gtest_main)
+  target_compile_definitions(simulator_stage_test PRIVATE
+    PNLIDAR_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/pipelines/scenarios")
+  add_dependencies(simulator_stage_test pnlidar_io_simulator)
+  gtest_discover_tests(simulator_stage_test DISCOVERY_TIMEOUT 60)
+endif()
