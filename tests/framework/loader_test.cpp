@@ -1,6 +1,8 @@
 // Loading plugins: every way a library can be wrong gives a clear error naming it, and
 // a good plugin's stage types become available.
 
+#include <fstream>
+
 #include "pnlidar/registry.h"
 #include "test_support.h"
 
@@ -72,6 +74,18 @@ TEST(PluginLoader, RefusesALibraryWithAnUnresolvedSymbolAtLoadTime) {
   EXPECT_NE(e.find("cannot load plugin"), std::string::npos) << e;
   EXPECT_NE(e.find("pnlidar_fixture_symbol_nobody_defines"), std::string::npos) << e;
   EXPECT_EQ(r.find("fixture.uses_missing"), nullptr);
+}
+
+TEST(PluginLoader, RefusesAFileThatIsNotALibraryAtAll) {
+  TempDir tmp;
+  { std::ofstream(tmp / "pnlidar_garbage.so") << "this is not an ELF file\n"; }
+  StageRegistry r;
+  r.load_path(tmp.path());
+  std::string e = errors_of(r);
+  EXPECT_NE(e.find("pnlidar_garbage.so"), std::string::npos) << e;
+  EXPECT_NE(e.find("cannot load plugin"), std::string::npos) << e;
+  ASSERT_EQ(r.plugins().size(), 1u);
+  EXPECT_FALSE(r.plugins()[0].error.empty());
 }
 
 TEST(PluginLoader, RejectsMalformedStageTypesButKeepsTheGoodOnes) {

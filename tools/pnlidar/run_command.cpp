@@ -24,14 +24,31 @@ extern "C" void on_signal(int) {
   if (g_stop.exchange(true)) std::_Exit(130);
 }
 
+// Numbers of one evaluator as "key=value", nested objects as dotted keys; lists are left to
+// metrics.json.
+void flatten_numbers(const nlohmann::json& j, const std::string& prefix, std::vector<std::string>& out) {
+  for (auto f = j.begin(); f != j.end(); ++f) {
+    std::string key = prefix.empty() ? f.key() : prefix + "." + f.key();
+    if (f.value().is_object()) flatten_numbers(f.value(), key, out);
+    else if (f.value().is_number_float()) out.push_back(fmt::format("{}={:.4g}", key, f.value().get<double>()));
+    else if (f.value().is_number()) out.push_back(fmt::format("{}={}", key, f.value().dump()));
+  }
+}
+
 void print_metrics(const nlohmann::json& metrics) {
   for (auto it = metrics.begin(); it != metrics.end(); ++it) {
-    std::string line = fmt::format("  {} ({}):", it.key(), it.value().value("kind", "?"));
-    for (auto f = it.value().begin(); f != it.value().end(); ++f) {
-      if (f.value().is_number_float()) line += fmt::format(" {}={:.4g}", f.key(), f.value().get<double>());
-      else if (f.value().is_number()) line += fmt::format(" {}={}", f.key(), f.value().dump());
+    std::cout << fmt::format("  {} ({}):\n", it.key(), it.value().value("kind", "?"));
+    std::vector<std::string> fields;
+    flatten_numbers(it.value(), "", fields);
+    std::string line = "   ";
+    for (const auto& f : fields) {
+      if (line.size() + f.size() > 96) {
+        std::cout << line << "\n";
+        line = "   ";
+      }
+      line += " " + f;
     }
-    std::cout << line << "\n";
+    if (line.size() > 3) std::cout << line << "\n";
   }
 }
 
