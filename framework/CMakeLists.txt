@@ -49,3 +49,9 @@ install(DIRECTORY include/pnlidar DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
         FILES_MATCHING PATTERN "*.h")
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/include/pnlidar/version.h"
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pnlidar)
+
+# Include paths only, for framework-free cores whose tests use header-only test helpers
+# (pnlidar/testing/scratch_dir.h) without linking the framework.
+add_library(pnlidar_headers INTERFACE)
+add_library(pnlidar::headers ALIAS pnlidar_headers)
+target_include_directories(pnlidar_headers INTERFACE "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>")

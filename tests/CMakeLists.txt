@@ -21,3 +21,12 @@ gtest_discover_tests(framework_test DISCOVERY_TIMEOUT 60)
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/sdk/CMakeLists.txt")
   add_subdirectory(sdk)
 endif()
+
+# The CLI's data commands with the built-in plugins.
+add_executable(cli_convert_test cli/convert_test.cpp)
+target_include_directories(cli_convert_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(cli_convert_test PRIVATE pnlidar::framework GTest::gtest_main)
+target_compile_definitions(cli_convert_test PRIVATE
+  PNLIDAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PNLIDAR_CLI="$<TARGET_FILE:pnlidar>" PNLIDAR_FIXTURE_DIR="")
+add_dependencies(cli_convert_test pnlidar)
+gtest_discover_tests(cli_convert_test DISCOVERY_TIMEOUT 60)

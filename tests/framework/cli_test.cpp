@@ -14,21 +14,9 @@
 namespace pnlidar::test {
 namespace {
 
-struct Result {
-  int code = -1;
-  std::string out;  // stdout and stderr together
-};
+using Result = CommandResult;
 
-Result cli(const std::string& args) {
-  std::string cmd = std::string(PNLIDAR_CLI) + " --plugin-path " + fixture("good").string() + " " + args + " 2>&1";
-  Result r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf{};
-  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) r.out.append(buf.data(), n);
-  int status = ::pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+Result cli(const std::string& args) { return run_command(std::string(PNLIDAR_CLI) + " --plugin-path " + fixture("good").string() + " " + args); }
 
 std::string pipeline(const std::string& name) {
   return (std::filesystem::path(PNLIDAR_SOURCE_DIR) / "tests/fixtures/pipelines" / name).string();

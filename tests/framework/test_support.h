@@ -2,6 +2,9 @@
 
 #include <unistd.h>
 
+#include <sys/wait.h>
+
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -9,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "pnlidar/diagnostics.h"
+#include "pnlidar/testing/scratch_dir.h"
 
 namespace pnlidar::test {
 
@@ -16,24 +20,23 @@ inline std::filesystem::path fixture(const std::string& name) {
   return std::filesystem::path(PNLIDAR_FIXTURE_DIR) / name;
 }
 
-// A fresh, empty folder under the system temp dir, removed at the end of the test.
-class TempDir {
- public:
-  TempDir() {
-    auto base = std::filesystem::temp_directory_path();
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = base / ("pnlidar-test-" + std::string(info->test_suite_name()) + "-" + info->name() + "-" +
-                    std::to_string(::getpid()));
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() { std::filesystem::remove_all(path_); }
-  const std::filesystem::path& path() const { return path_; }
-  std::filesystem::path operator/(const std::string& s) const { return path_ / s; }
+using TempDir = pnlidar::testing::ScratchDir;
 
- private:
-  std::filesystem::path path_;
+// Runs a shell command; its exit code and what it printed (stdout and stderr together).
+struct CommandResult {
+  int code = -1;
+  std::string out;
 };
+inline CommandResult run_command(const std::string& command) {
+  CommandResult r;
+  FILE* p = ::popen((command + " 2>&1").c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) r.out.append(buf, n);
+  int status = ::pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
 
 // Whether any diagnostic's full text contains `needle`.
 inline bool mentions(const Diagnostics& d, const std::string& needle) {

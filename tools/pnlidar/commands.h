@@ -24,11 +24,36 @@ int validate_pipeline_file(const CommonOptions& common, const std::filesystem::p
 
 struct RunOptions {
   std::filesystem::path pipeline;
+  // When set, the pipeline is this text (made by a command such as `simulate`), and
+  // `pipeline` only names it in messages.
+  std::optional<std::string> pipeline_text;
   std::vector<std::string> sets;
   std::filesystem::path output;
   std::optional<std::uint64_t> frames;
   bool quiet = false;
 };
 int run_pipeline(const CommonOptions& common, const RunOptions& options);
+
+struct SimulateOptions {
+  std::string scenario;  // a file, or the name of a shipped scenario
+  std::filesystem::path output;
+  std::optional<std::uint64_t> frames;
+  std::optional<std::uint64_t> seed;
+  bool quiet = false;
+};
+int simulate(const CommonOptions& common, const SimulateOptions& options);
+
+struct ConvertOptions {
+  std::filesystem::path input;
+  std::filesystem::path output;
+  std::string format;  // empty: from what the path holds
+  std::optional<std::uint64_t> frames;
+  bool quiet = false;
+};
+int convert(const CommonOptions& common, const ConvertOptions& options);
+// "pcd", "kitti", "pcap", "rosbag", or "" when the path does not tell.
+std::string detect_format(const std::filesystem::path& input);
+// Where shipped scenarios are looked for by name.
+std::vector<std::filesystem::path> shipped_scenario_dirs();
 
 }  // namespace pnlidar::cli

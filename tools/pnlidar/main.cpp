@@ -39,6 +39,23 @@ int main(int argc, char** argv) {
   runcmd->add_option("--frames,-n", run.frames, "Stop after this many frames");
   runcmd->add_flag("--quiet,-q", run.quiet, "No progress bar or summary");
 
+  SimulateOptions sim;
+  auto* simulatecmd = app.add_subcommand("simulate", "Render a simulator scenario to PCD files with L-CAS labels");
+  simulatecmd->add_option("scenario", sim.scenario, "Scenario file, or the name of a shipped one (e.g. tiny)")->required();
+  simulatecmd->add_option("--output,-o", sim.output, "Folder to write into")->required();
+  simulatecmd->add_option("--frames,-n", sim.frames, "Frames to render (default: the whole scenario)");
+  simulatecmd->add_option("--seed", sim.seed, "Noise seed");
+  simulatecmd->add_flag("--quiet,-q", sim.quiet, "No progress bar or summary");
+
+  ConvertOptions conv;
+  auto* convertcmd = app.add_subcommand("convert", "Read any supported input and write PCD files with L-CAS labels");
+  convertcmd->add_option("input", conv.input, "A PCD folder or file, a KITTI folder, a .pcap or a .bag")->required();
+  convertcmd->add_option("--output,-o", conv.output, "Folder to write into")->required();
+  convertcmd->add_option("--format", conv.format, "pcd, kitti, pcap or rosbag (default: from the input)")
+      ->check(CLI::IsMember({"pcd", "kitti", "pcap", "rosbag"}));
+  convertcmd->add_option("--frames,-n", conv.frames, "Stop after this many frames");
+  convertcmd->add_flag("--quiet,-q", conv.quiet, "No progress bar or summary");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -47,7 +64,7 @@ int main(int argc, char** argv) {
   }
   pnlidar::LogLevel lv;
   pnlidar::parse_log_level(level, lv);
-  if (run.quiet && lv < pnlidar::LogLevel::Warn) lv = pnlidar::LogLevel::Warn;
+  if ((run.quiet || sim.quiet || conv.quiet) && lv < pnlidar::LogLevel::Warn) lv = pnlidar::LogLevel::Warn;
   pnlidar::set_log_level(lv);
 
   try {
@@ -55,6 +72,8 @@ int main(int argc, char** argv) {
     if (*describe) return describe_stage(common, type, json);
     if (*validate) return validate_pipeline_file(common, run.pipeline, run.sets);
     if (*runcmd) return run_pipeline(common, run);
+    if (*simulatecmd) return simulate(common, sim);
+    if (*convertcmd) return convert(common, conv);
   } catch (const std::exception& e) {
     // Every command handles its own errors; this is the last line of defence.
     std::fprintf(stderr, "pnlidar: %s\n", e.what());

@@ -86,7 +86,9 @@ int run_pipeline(const CommonOptions& common, const RunOptions& options) {
   load.plugin_paths = common.plugin_paths;
   std::optional<ValidatedPipeline> vp;
   try {
-    vp = load_pipeline(options.pipeline, load, registry);
+    vp = options.pipeline_text
+             ? load_pipeline_text(*options.pipeline_text, options.pipeline.string(), load, registry)
+             : load_pipeline(options.pipeline, load, registry);
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "%s\n%s: %zu error(s); nothing ran\n", e.what(), options.pipeline.string().c_str(),
                  e.diagnostics().size());

@@ -1,0 +1,149 @@
+// The only file of the plugin that includes PCL: PCD decoding (ascii, binary and
+// binary_compressed) is PCL's; field lookup and type conversion are ours.
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <stdexcept>
+
+#include <pcl/PCLPointCloud2.h>
+#include <pcl/io/pcd_io.h>
+
+#include "pcd_header.h"
+#include "pcd_scan.h"
+
+namespace pnlidar::pcd {
+
+namespace {
+
+// Reads one element of a PCD field, whatever its stored type, as a double.
+class FieldReader {
+ public:
+  FieldReader() = default;
+  explicit FieldReader(const pcl::PCLPointField& f) : offset_(f.offset), datatype_(f.datatype), present_(true) {}
+
+  bool present() const { return present_; }
+  bool is_float() const {
+    return datatype_ == pcl::PCLPointField::FLOAT32 || datatype_ == pcl::PCLPointField::FLOAT64;
+  }
+  double at(const std::uint8_t* point) const {
+    const std::uint8_t* p = point + offset_;
+    switch (datatype_) {
+      case pcl::PCLPointField::INT8: return load<std::int8_t>(p);
+      case pcl::PCLPointField::UINT8: return load<std::uint8_t>(p);
+      case pcl::PCLPointField::INT16: return load<std::int16_t>(p);
+      case pcl::PCLPointField::UINT16: return load<std::uint16_t>(p);
+      case pcl::PCLPointField::INT32: return load<std::int32_t>(p);
+      case pcl::PCLPointField::UINT32: return load<std::uint32_t>(p);
+      case pcl::PCLPointField::FLOAT32: return load<float>(p);
+      case pcl::PCLPointField::FLOAT64: return load<double>(p);
+      case pcl::PCLPointField::INT64: return double(load<std::int64_t>(p));
+      case pcl::PCLPointField::UINT64: return double(load<std::uint64_t>(p));
+      default: return std::numeric_limits<double>::quiet_NaN();
+    }
+  }
+
+ private:
+  template <class T>
+  static double load(const std::uint8_t* p) {
+    T v;
+    std::memcpy(&v, p, sizeof v);  // PCD records are packed: fields need not be aligned
+    return double(v);
+  }
+  std::uint32_t offset_ = 0;
+  std::uint8_t datatype_ = 0;
+  bool present_ = false;
+};
+
+FieldReader field(const pcl::PCLPointCloud2& cloud, std::initializer_list<const char*> names) {
+  for (const char* name : names)
+    for (const auto& f : cloud.fields)
+      if (f.name == name) return FieldReader(f);
+  return {};
+}
+
+float finite_or_zero(double v) { return std::isfinite(v) ? float(v) : 0.0f; }
+
+template <class T>
+T clamp_to(double v) {
+  if (!std::isfinite(v)) return 0;
+  return T(std::clamp(std::llround(v), (long long)std::numeric_limits<T>::min(),
+                      (long long)std::numeric_limits<T>::max()));
+}
+
+// Per-point times are relative to the sweep start. Values already in [0, 1) s are taken as
+// they are (so a file we wrote reads back unchanged); negative offsets (velodyne_pointcloud
+// stamps the last firing) and absolute stamps are shifted to start at 0. Done in double:
+// an absolute stamp in a float is only good to minutes.
+void set_relative_times(const std::vector<double>& seconds, std::vector<ScanPoint>& points) {
+  if (seconds.empty()) return;
+  auto [lo, hi] = std::minmax_element(seconds.begin(), seconds.end());
+  const double t0 = (*lo >= 0.0 && *hi < 1.0) ? 0.0 : *lo;
+  for (std::size_t i = 0; i < points.size(); ++i) points[i].time = float(seconds[i] - t0);
+}
+
+}  // namespace
+
+Scan read_pcd(const std::filesystem::path& file) {
+  const std::string name = file.string();
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw std::runtime_error(name + ": cannot open the file");
+  const PcdHeader header = parse_pcd_header(in, name);
+  in.close();
+
+  pcl::PCLPointCloud2 cloud;
+  pcl::PCDReader reader;
+  if (reader.read(name, cloud) < 0)
+    throw std::runtime_error(name + ": the point data does not match the header (" +
+                             std::to_string(header.points) + " points, DATA " + header.data +
+                             "): the file is truncated or corrupt");
+
+  const FieldReader x = field(cloud, {"x"}), y = field(cloud, {"y"}), z = field(cloud, {"z"});
+  const FieldReader intensity = field(cloud, {"intensity"});
+  const FieldReader ring = field(cloud, {"ring", "channel"});
+  const FieldReader time = field(cloud, {"time", "t", "time_stamp", "timestamp"});
+  const FieldReader instance = field(cloud, {"instance"});
+  const FieldReader label = field(cloud, {"label"});
+  // Integer time fields (Ouster `t`, nebula `time_stamp`) count nanoseconds.
+  const double time_scale = time.is_float() ? 1.0 : 1e-9;
+
+  Scan scan;
+  scan.has_ring = ring.present();
+  scan.has_time = time.present();
+  const std::size_t n = std::size_t(cloud.width) * cloud.height;
+  scan.points.reserve(n);
+  std::vector<double> seconds;
+  if (time.present()) seconds.reserve(n);
+  if (instance.present()) {
+    scan.instance.reserve(n);
+    scan.label.reserve(n);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint8_t* rec = cloud.data.data() + i * cloud.point_step;
+    ScanPoint p;
+    p.x = float(x.at(rec));
+    p.y = float(y.at(rec));
+    p.z = float(z.at(rec));
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+      ++scan.dropped_non_finite;
+      continue;
+    }
+    if (intensity.present()) p.intensity = finite_or_zero(intensity.at(rec));
+    if (ring.present()) p.ring = clamp_to<std::uint16_t>(ring.at(rec));
+    if (time.present()) {
+      const double t = time.at(rec) * time_scale;
+      seconds.push_back(std::isfinite(t) ? t : 0.0);
+    }
+    scan.points.push_back(p);
+    if (instance.present()) {
+      scan.instance.push_back(clamp_to<std::int32_t>(instance.at(rec)));
+      scan.label.push_back(label.present() ? clamp_to<std::uint8_t>(label.at(rec)) : 0);
+    }
+  }
+  set_relative_times(seconds, scan.points);
+  return scan;
+}
+
+}  // namespace pnlidar::pcd

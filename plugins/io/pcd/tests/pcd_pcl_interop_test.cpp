@@ -1,0 +1,66 @@
+// Our files against PCL itself: what sinks.pcd writes must load as pcl::PointXYZI in any
+// PCL tool, and what PCL writes (binary_compressed included) must load through read_pcd.
+
+#include <gtest/gtest.h>
+#include <pcl/io/pcd_io.h>
+#include <pcl/point_types.h>
+
+#include "core/pcd_scan.h"
+#include "test_files.h"
+
+namespace pnlidar::pcd {
+namespace {
+
+using testing::ScratchDir;
+
+Scan scan_with_truth() {
+  Scan s;
+  s.has_ring = true;
+  s.has_time = true;
+  for (int i = 0; i < 30; ++i) {
+    s.points.push_back({float(i) * 0.5f, 1.0f - float(i), 0.1f * float(i), float(i), 0.001f * float(i),
+                        std::uint16_t(i % 16)});
+    s.instance.push_back(i % 3);
+    s.label.push_back(std::uint8_t(i % 3));
+  }
+  return s;
+}
+
+TEST(PcdPclInterop, PclLoadsOurFileAsPointXYZI) {
+  ScratchDir dir;
+  const Scan s = scan_with_truth();
+  const auto file = dir.write("ours.pcd", encode_pcd_binary(s));
+  pcl::PointCloud<pcl::PointXYZI> cloud;
+  ASSERT_EQ(pcl::io::loadPCDFile(file.string(), cloud), 0);
+  ASSERT_EQ(cloud.size(), s.points.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    EXPECT_EQ(cloud[i].x, s.points[i].x);
+    EXPECT_EQ(cloud[i].y, s.points[i].y);
+    EXPECT_EQ(cloud[i].z, s.points[i].z);
+    EXPECT_EQ(cloud[i].intensity, s.points[i].intensity);
+  }
+}
+
+TEST(PcdPclInterop, ReadsWhatPclWritesInEveryEncoding) {
+  pcl::PointCloud<pcl::PointXYZI> cloud;
+  for (int i = 0; i < 40; ++i) cloud.push_back(pcl::PointXYZI{float(i), -float(i) / 3.0f, 0.5f, float(i % 200)});
+  ScratchDir dir;
+  pcl::PCDWriter writer;
+  ASSERT_EQ(writer.writeASCII((dir / "ascii.pcd").string(), cloud, 8), 0);
+  ASSERT_EQ(writer.writeBinary((dir / "binary.pcd").string(), cloud), 0);
+  ASSERT_EQ(writer.writeBinaryCompressed((dir / "compressed.pcd").string(), cloud), 0);
+  for (const char* name : {"ascii.pcd", "binary.pcd", "compressed.pcd"}) {
+    SCOPED_TRACE(name);
+    const Scan s = read_pcd(dir / name);
+    ASSERT_EQ(s.points.size(), cloud.size());
+    EXPECT_FALSE(s.has_ring);
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      EXPECT_FLOAT_EQ(s.points[i].x, cloud[i].x);
+      EXPECT_FLOAT_EQ(s.points[i].y, cloud[i].y);
+      EXPECT_FLOAT_EQ(s.points[i].intensity, cloud[i].intensity);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace pnlidar::pcd

@@ -1,0 +1,199 @@
+// `pnlidar simulate` and `pnlidar convert`: a source stage into sinks.pcd, as a pipeline
+// made on the fly, so they get the same validation, messages and plugins as `run`.
+
+#include <cstdio>
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <iostream>
+
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include "commands.h"
+#include "pnlidar/executor.h"
+#include "pnlidar/pipeline.h"
+#include "pnlidar/registry.h"
+#include "pnlidar/types/point_cloud.h"
+#include "progress.h"
+
+namespace pnlidar::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// YAML-quotes a path or name for the generated pipeline.
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string to_pcd_pipeline(const std::string& name, std::uint64_t seed, const std::string& source_type,
+                            const std::string& source_params) {
+  return fmt::format(R"(schema: pnlidar.pipeline/v1
+name: {}
+seed: {}
+stages:
+  - name: source
+    type: {}
+    params: {{{}}}
+  - name: write
+    type: sinks.pcd
+    inputs: {{cloud: source.cloud, truth: source.truth}}
+    params: {{dir: "."}}
+)",
+                     name, seed, source_type, source_params);
+}
+
+// Runs source -> sinks.pcd frame by frame and writes <output>/index.csv with the point
+// count of every frame written.
+int run_conversion(const CommonOptions& common, const std::string& label, const std::string& pipeline,
+                   const fs::path& output, std::optional<std::uint64_t> frames, bool quiet) {
+  StageRegistry registry;
+  LoadOptions load;
+  load.plugin_paths = common.plugin_paths;
+  std::optional<ValidatedPipeline> vp;
+  try {
+    vp = load_pipeline_text(pipeline, label, load, registry);
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "%s\n%s: nothing was written\n", e.what(), label.c_str());
+    return kExitConfig;
+  }
+  std::error_code ec;
+  fs::create_directories(output, ec);
+  if (ec) {
+    std::fprintf(stderr, "%s: cannot create the output folder: %s\n", output.string().c_str(), ec.message().c_str());
+    return kExitConfig;
+  }
+  ExecutorOptions exec;
+  exec.output_dir = output;
+  ProgressBar bar(!quiet && ::isatty(STDERR_FILENO));
+  std::uint64_t expected = 0;
+  exec.on_frame = [&](const Progress& p) {
+    expected = p.expected;
+    bar.update(p.frames, frames ? std::min(*frames, p.expected ? p.expected : *frames) : p.expected);
+  };
+  Executor executor(std::move(*vp), exec);
+  std::string index = "frame,sequence,stamp,points\n";
+  std::uint64_t written = 0, points = 0;
+  try {
+    executor.open();
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "%s\n%s: nothing was written\n", e.what(), label.c_str());
+    return kExitConfig;
+  }
+  int code = kExitOk;
+  try {
+    while (!frames || written < *frames) {
+      if (!executor.tick()) break;
+      auto cloud = payload_cast<PointCloud>(executor.stream("source.cloud"));
+      if (!cloud) continue;
+      index += fmt::format("{},{},{:.9f},{}\n", written, cloud->header.sequence, cloud->header.stamp,
+                           cloud->points.size());
+      points += cloud->points.size();
+      ++written;
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    code = kExitRuntime;
+  }
+  // Whatever happened, the frames written so far are listed.
+  try {
+    executor.close();
+    write_file_atomically(output / "index.csv", index);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    code = kExitRuntime;
+  }
+  bar.finish();
+  if (!quiet)
+    std::cout << fmt::format("{}: wrote {} frames ({} points) to {} (index.csv lists the points per frame)\n",
+                             label, written, points, output.string());
+  return code;
+}
+
+// A scenario by path, or by name among the shipped ones; empty (and a message) when neither.
+std::optional<fs::path> find_scenario(const std::string& arg) {
+  fs::path p(arg);
+  if (fs::exists(p)) return fs::absolute(p);
+  std::string file = p.extension() == ".yaml" ? arg : arg + ".yaml";
+  std::vector<std::string> names;
+  for (const fs::path& dir : shipped_scenario_dirs()) {
+    if (fs::exists(dir / file)) return dir / file;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir, ec))
+      if (e.path().extension() == ".yaml") names.push_back(e.path().stem().string());
+  }
+  std::sort(names.begin(), names.end());
+  names.erase(std::unique(names.begin(), names.end()), names.end());
+  std::string hint = did_you_mean(p.stem().string(), names);
+  std::fprintf(stderr, "pnlidar simulate: no scenario file '%s'%s (shipped scenarios: %s)\n", arg.c_str(),
+               hint.empty() ? "" : fmt::format("; did you mean '{}'?", hint).c_str(),
+               fmt::format("{}", fmt::join(names, ", ")).c_str());
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::vector<fs::path> shipped_scenario_dirs() {
+  std::vector<fs::path> dirs;
+  // Installed: <prefix>/bin/pnlidar and <prefix>/share/pnlidar/pipelines/scenarios.
+  std::error_code ec;
+  fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) dirs.push_back(exe.parent_path().parent_path() / "share/pnlidar/pipelines/scenarios");
+  dirs.push_back(fs::path(PNLIDAR_SOURCE_PIPELINES_DIR) / "scenarios");  // the build tree's sources
+  return dirs;
+}
+
+int simulate(const CommonOptions& common, const SimulateOptions& o) {
+  std::optional<fs::path> scenario = find_scenario(o.scenario);
+  if (!scenario) return kExitConfig;
+  std::string params = "scenario: " + quoted(scenario->string());
+  if (o.frames) params += fmt::format(", frames: {}", *o.frames);
+  if (o.seed) params += fmt::format(", seed: {}", *o.seed);
+  std::string pipeline = to_pcd_pipeline("simulate", o.seed.value_or(0), "sources.simulator", params);
+  return run_conversion(common, "simulate " + o.scenario, pipeline, o.output, o.frames, o.quiet);
+}
+
+std::string detect_format(const fs::path& input) {
+  std::error_code ec;
+  if (fs::is_directory(input, ec)) {
+    if (fs::is_directory(input / "velodyne", ec)) return "kitti";
+    for (const auto& e : fs::directory_iterator(input, ec))
+      if (e.path().extension() == ".pcd") return "pcd";
+    return "";
+  }
+  std::string ext = input.extension().string();
+  if (ext == ".pcd") return "pcd";
+  if (ext == ".pcap" || ext == ".pcapng") return "pcap";
+  if (ext == ".bag") return "rosbag";
+  return "";
+}
+
+int convert(const CommonOptions& common, const ConvertOptions& o) {
+  std::string format = o.format.empty() ? detect_format(o.input) : o.format;
+  static const std::map<std::string, std::pair<std::string, std::string>> sources = {
+      {"pcd", {"sources.pcd", "path"}},
+      {"kitti", {"sources.kitti", "root"}},
+      {"pcap", {"sources.pcap", "file"}},
+      {"rosbag", {"sources.rosbag", "file"}}};
+  auto it = sources.find(format);
+  if (it == sources.end()) {
+    std::fprintf(stderr,
+                 "%s: cannot tell the format (a folder of .pcd files, a KITTI folder with velodyne/, a .pcap "
+                 "or a .bag); give --format pcd|kitti|pcap|rosbag\n",
+                 o.input.string().c_str());
+    return kExitConfig;
+  }
+  std::string params = it->second.second + ": " + quoted(fs::absolute(o.input).string());
+  std::string pipeline = to_pcd_pipeline("convert", 0, it->second.first, params);
+  return run_conversion(common, "convert " + o.input.string(), pipeline, o.output, o.frames, o.quiet);
+}
+
+}  // namespace pnlidar::cli
