@@ -12,7 +12,7 @@ packages=(
   g++ cmake ninja-build pkg-config python3
   libboost-dev libyaml-cpp-dev libeigen3-dev libfmt-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libpcl-dev libpcap-dev
+  libpcl-dev libpcap-dev librosbag-storage-dev libsqlite3-dev
 )
 
 missing=()

@@ -34,8 +34,9 @@ std::string quoted(const std::string& s) {
   return out + "\"";
 }
 
+// Sources without ground truth (raw sensor captures) leave the sink's truth input unwired.
 std::string to_pcd_pipeline(const std::string& name, std::uint64_t seed, const std::string& source_type,
-                            const std::string& source_params) {
+                            const std::string& source_params, bool with_truth) {
   return fmt::format(R"(schema: pnlidar.pipeline/v1
 name: {}
 seed: {}
@@ -45,19 +46,27 @@ stages:
     params: {{{}}}
   - name: write
     type: sinks.pcd
-    inputs: {{cloud: source.cloud, truth: source.truth}}
+    inputs: {{cloud: source.cloud{}}}
     params: {{dir: "."}}
 )",
-                     name, seed, source_type, source_params);
+                     name, seed, source_type, source_params, with_truth ? ", truth: source.truth" : "");
 }
 
 // Runs source -> sinks.pcd frame by frame and writes <output>/index.csv with the point
 // count of every frame written.
-int run_conversion(const CommonOptions& common, const std::string& label, const std::string& pipeline,
+int run_conversion(const CommonOptions& common, const std::string& label, const std::string& name,
+                   std::uint64_t seed, const std::string& source_type, const std::string& source_params,
                    const fs::path& output, std::optional<std::uint64_t> frames, bool quiet) {
   StageRegistry registry;
   LoadOptions load;
   load.plugin_paths = common.plugin_paths;
+  registry.load_default_plugins();
+  for (const auto& p : common.plugin_paths) registry.load_path(p, SourceLocation{"--plugin-path", 0, 0});
+  load.default_plugins = false;
+  load.plugin_paths.clear();
+  const StageTypeInfo* source = registry.find(source_type);
+  bool with_truth = source && source->contract.find_output("truth");
+  std::string pipeline = to_pcd_pipeline(name, seed, source_type, source_params, with_truth);
   std::optional<ValidatedPipeline> vp;
   try {
     vp = load_pipeline_text(pipeline, label, load, registry);
@@ -157,8 +166,8 @@ int simulate(const CommonOptions& common, const SimulateOptions& o) {
   std::string params = "scenario: " + quoted(scenario->string());
   if (o.frames) params += fmt::format(", frames: {}", *o.frames);
   if (o.seed) params += fmt::format(", seed: {}", *o.seed);
-  std::string pipeline = to_pcd_pipeline("simulate", o.seed.value_or(0), "sources.simulator", params);
-  return run_conversion(common, "simulate " + o.scenario, pipeline, o.output, o.frames, o.quiet);
+  return run_conversion(common, "simulate " + o.scenario, "simulate", o.seed.value_or(0), "sources.simulator", params,
+                        o.output, o.frames, o.quiet);
 }
 
 std::string detect_format(const fs::path& input) {
@@ -192,8 +201,8 @@ int convert(const CommonOptions& common, const ConvertOptions& o) {
     return kExitConfig;
   }
   std::string params = it->second.second + ": " + quoted(fs::absolute(o.input).string());
-  std::string pipeline = to_pcd_pipeline("convert", 0, it->second.first, params);
-  return run_conversion(common, "convert " + o.input.string(), pipeline, o.output, o.frames, o.quiet);
+  return run_conversion(common, "convert " + o.input.string(), "convert", 0, it->second.first, params, o.output,
+                        o.frames, o.quiet);
 }
 
 }  // namespace pnlidar::cli

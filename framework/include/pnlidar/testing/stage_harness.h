@@ -45,6 +45,15 @@ class StageHarness {
   std::shared_ptr<const T> output(const std::string& port) const {
     return payload_cast<T>(output_packet(port));
   }
+  // Sources: runs until end of stream (at most `max_frames`) and returns what `port` carried
+  // in every frame that emitted on it.
+  template <PayloadType T>
+  std::vector<std::shared_ptr<const T>> run_to_end(const std::string& port, std::size_t max_frames = 1000000) {
+    std::vector<std::shared_ptr<const T>> out;
+    for (std::size_t i = 0; i < max_frames && run(); ++i)
+      if (auto p = output<T>(port)) out.push_back(std::move(p));
+    return out;
+  }
   PNLIDAR_API void reset();
   PNLIDAR_API void close();
   PNLIDAR_API nlohmann::json metrics();  // closes first

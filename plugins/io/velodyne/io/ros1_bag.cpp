@@ -1,0 +1,84 @@
+#include "ros1_bag.hpp"
+
+#include <set>
+
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+
+namespace pnlidar::velodyne {
+
+struct Ros1BagReader::Impl {
+  rosbag::Bag bag;
+  std::unique_ptr<rosbag::View> view;
+  rosbag::View::iterator it;
+  bool started = false;
+  std::uint64_t index = 0;
+  std::vector<std::uint8_t> buffer;
+  std::string topic, datatype;
+};
+
+Ros1BagReader::Ros1BagReader(std::filesystem::path file) : file_(std::move(file)), impl_(std::make_unique<Impl>()) {
+  try {
+    impl_->bag.open(file_.string(), rosbag::bagmode::Read);
+  } catch (const std::exception& e) {
+    throw BagError(file_.string() + ": cannot read as a ROS 1 bag: " + e.what());
+  }
+}
+
+Ros1BagReader::~Ros1BagReader() = default;
+
+std::vector<Ros1BagReader::Topic> Ros1BagReader::topics() const {
+  try {
+    rosbag::View all(impl_->bag);
+    std::vector<Topic> out;
+    std::set<std::string> seen;
+    for (const rosbag::ConnectionInfo* c : all.getConnections()) {
+      if (!seen.insert(c->topic).second) continue;
+      rosbag::View one(impl_->bag, rosbag::TopicQuery(c->topic));
+      out.push_back({c->topic, c->datatype, one.size()});
+    }
+    return out;
+  } catch (const std::exception& e) {
+    throw BagError(file_.string() + ": cannot list the topics: " + e.what());
+  }
+}
+
+void Ros1BagReader::select(const std::vector<std::string>& topics) {
+  try {
+    impl_->view = std::make_unique<rosbag::View>(impl_->bag, rosbag::TopicQuery(topics));
+    impl_->started = false;
+    impl_->index = 0;
+  } catch (const std::exception& e) {
+    throw BagError(file_.string() + ": cannot query the topics: " + e.what());
+  }
+}
+
+bool Ros1BagReader::next(Message& out) {
+  Impl& m = *impl_;
+  if (!m.view) return false;
+  try {
+    if (!m.started) {
+      m.it = m.view->begin();
+      m.started = true;
+    } else {
+      ++m.it;
+    }
+    if (m.it == m.view->end()) return false;
+    const rosbag::MessageInstance& msg = *m.it;
+    m.buffer.resize(msg.size());
+    ros::serialization::OStream stream(m.buffer.data(), std::uint32_t(m.buffer.size()));
+    msg.write(stream);
+    m.topic = msg.getTopic();
+    m.datatype = msg.getDataType();
+    out.topic = &m.topic;
+    out.datatype = &m.datatype;
+    out.time = msg.getTime().toSec();
+    out.bytes = m.buffer;
+    out.index = m.index++;
+    return true;
+  } catch (const std::exception& e) {
+    throw BagError(file_.string() + ": message " + std::to_string(m.index) + ": " + e.what());
+  }
+}
+
+}  // namespace pnlidar::velodyne

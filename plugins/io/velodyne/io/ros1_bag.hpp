@@ -1,0 +1,56 @@
+#pragma once
+
+// Messages of a ROS 1 bag through Debian's librosbag_storage, as raw serialized bytes (no
+// generated message headers needed). Framework-free; keeps rosbag's headers out of callers.
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace pnlidar::velodyne {
+
+class BagError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class Ros1BagReader {
+ public:
+  struct Topic {
+    std::string name, datatype;
+    std::uint64_t messages = 0;
+  };
+  struct Message {
+    const std::string* topic = nullptr;
+    const std::string* datatype = nullptr;
+    double time = 0;                      // the bag's record time, seconds
+    std::span<const std::uint8_t> bytes;  // valid until the next call
+    std::uint64_t index = 0;              // 0-based among the selected messages
+  };
+
+  // Throws BagError naming the file when it is not a readable bag.
+  explicit Ros1BagReader(std::filesystem::path file);
+  ~Ros1BagReader();
+  Ros1BagReader(const Ros1BagReader&) = delete;
+  Ros1BagReader& operator=(const Ros1BagReader&) = delete;
+
+  // Every topic in the bag, in the order of its connections.
+  std::vector<Topic> topics() const;
+  // Starts reading the messages of these topics, in time order.
+  void select(const std::vector<std::string>& topics);
+  // The next selected message; false at the end. Throws BagError naming the file and message.
+  bool next(Message& out);
+
+  const std::filesystem::path& file() const { return file_; }
+
+ private:
+  std::filesystem::path file_;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace pnlidar::velodyne
