@@ -15,6 +15,7 @@ add_library(pnlidar_framework SHARED
   src/tasks.cpp
   src/log.cpp
   src/metrics_io.cpp
+  src/types_json.cpp
   src/testing/stage_harness.cpp
 )
 add_library(pnlidar::framework ALIAS pnlidar_framework)

@@ -4,6 +4,8 @@
 #include <memory>
 #include <string_view>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "pnlidar/export.h"
 
 namespace pnlidar {
@@ -17,6 +19,9 @@ class PNLIDAR_API Payload {
  public:
   virtual ~Payload();
   virtual std::string_view type_name() const noexcept = 0;
+  // A JSON view of the payload for sinks.jsonl and tools: what a reader outside needs (a
+  // point cloud gives its header and size, not its points). Default: {"type": ...}.
+  virtual nlohmann::json to_json() const;
 };
 
 // Put inside a payload class: declares its stream type name, e.g.

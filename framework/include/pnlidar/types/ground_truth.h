@@ -31,8 +31,9 @@ struct ObjectTruth {
 };
 
 // Ground truth of one scan.
-struct GroundTruth : Payload {
+struct PNLIDAR_API GroundTruth : Payload {
   PNLIDAR_PAYLOAD("pnlidar.GroundTruth");
+  nlohmann::json to_json() const override;
   FrameHeader header;
   std::vector<ObjectTruth> objects;
   // Per point of the matching PointCloud, when known (else empty): the object id (0 for
