@@ -6,3 +6,11 @@ if(TARGET pnlidar::simulator_core)
   target_compile_definitions(simulator_bench PRIVATE
     PNLIDAR_SIM_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/pipelines/scenarios")
 endif()
+
+# Each further benchmark family is a subfolder with its own CMakeLists.txt.
+file(GLOB _pnlidar_bench_lists CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt")
+list(SORT _pnlidar_bench_lists)
+foreach(_list IN LISTS _pnlidar_bench_lists)
+  get_filename_component(_dir "${_list}" DIRECTORY)
+  add_subdirectory("${_dir}")
+endforeach()

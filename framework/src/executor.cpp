@@ -177,9 +177,11 @@ bool Executor::tick(const std::vector<std::pair<std::string, Packet>>& inputs) {
     auto t0 = Clock::now();
     detail::Outcome o = rt.handle->process(frame);
     rt.durations_ms.push_back(std::chrono::duration<float, std::milli>(Clock::now() - t0).count());
+    rt.duration_frames.push_back(std::uint32_t(index));
     if (!o.ok) throw RuntimeError(fmt::format("{}: frame {}: {}", stage_label(rt), index, o.message));
     if (rt.end_of_stream) {
       rt.durations_ms.pop_back();  // the call that found nothing is not a frame
+      rt.duration_frames.pop_back();
       return false;
     }
   }
@@ -251,6 +253,25 @@ std::vector<StageTiming> Executor::timings() const {
 
 StageTiming Executor::frame_timing() const { return summarise("frame", "", impl_->frame_ms); }
 
+std::string Executor::frame_times_csv() const {
+  const auto& I = *impl_;
+  std::string out = "frame,frame_ms";
+  for (const auto& rt : I.runtimes) out += "," + rt->name();
+  out += "\n";
+  std::vector<std::size_t> next(I.runtimes.size(), 0);
+  for (std::size_t f = 0; f < I.frame_ms.size(); ++f) {
+    out += fmt::format("{},{:.4f}", f, I.frame_ms[f]);
+    for (std::size_t s = 0; s < I.runtimes.size(); ++s) {
+      const StageRuntime& rt = *I.runtimes[s];
+      out += ',';
+      if (next[s] < rt.duration_frames.size() && rt.duration_frames[next[s]] == f)
+        out += fmt::format("{:.4f}", rt.durations_ms[next[s]++]);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
 RunReport Executor::run() {
   auto& I = *impl_;
   RunReport report;
@@ -260,6 +281,7 @@ RunReport Executor::run() {
     report.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
     report.timings = timings();
     report.frame_timing = frame_timing();
+    report.frame_times_csv = frame_times_csv();
     report.metrics = I.metrics;
   };
   try {

@@ -66,6 +66,7 @@ nlohmann::json timings_json(const RunReport& report) {
 void write_run_outputs(const RunReport& report, const std::filesystem::path& dir) {
   write_file_atomically(dir / "metrics.json", report.metrics.dump(2) + "\n");
   write_file_atomically(dir / "timings.json", timings_json(report).dump(2) + "\n");
+  write_file_atomically(dir / "frame_times.csv", report.frame_times_csv);
 }
 
 }  // namespace pnlidar

@@ -34,6 +34,7 @@ struct StageRuntime {
   std::uint64_t* expected_frames = nullptr;
   const std::atomic<bool>* stop = nullptr;
   std::vector<float> durations_ms;
+  std::vector<std::uint32_t> duration_frames;  // the frame of each duration (skipped frames have none)
 
   const Contract& contract() const { return stage->info->contract; }
   const std::string& name() const { return stage->config.name; }

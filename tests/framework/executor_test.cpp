@@ -1,6 +1,7 @@
 // The executor: schedule, fan-out, determinism, timings, shared resources with background
 // tasks, and failures that close everything and name the stage.
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -134,6 +135,13 @@ TEST(Executor, SkipsAStageWhoseInputDidNotArrive) {
   RunReport r = ex.run();
   EXPECT_EQ(r.frames, 6u);
   EXPECT_EQ(r.metrics["sum"]["frames"], 2);  // only 2 and 3 pass the window
+  // The sum ran in frames 2 and 3 only: its column is empty in the others.
+  std::stringstream rows(r.frame_times_csv);
+  std::string row;
+  std::getline(rows, row);
+  std::vector<bool> ran;
+  while (std::getline(rows, row)) ran.push_back(row.back() != ',');
+  EXPECT_EQ(ran, (std::vector<bool>{false, false, true, true, false, false}));
   EXPECT_DOUBLE_EQ(r.metrics["sum"]["sum"].get<double>(), 5.0);
 }
 
@@ -302,6 +310,9 @@ TEST(Executor, WritesMetricsAndTimingsAtomically) {
   auto timings = nlohmann::json::parse(read(tmp / "timings.json"));
   EXPECT_EQ(metrics["sum3"]["sum"], 30.0);
   EXPECT_EQ(timings["frames"], 4);
+  std::string csv = read(tmp / "frame_times.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "frame,frame_ms,src,x2,x3,sum2,sum3");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);
   for (const auto& e : std::filesystem::directory_iterator(tmp.path()))
     EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
 }

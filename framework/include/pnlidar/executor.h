@@ -47,6 +47,7 @@ struct RunReport {
   double wall_s = 0;
   std::vector<StageTiming> timings;  // in schedule order
   StageTiming frame_timing;          // whole frames: what a robot waits for each scan
+  std::string frame_times_csv;       // every frame's and every stage's milliseconds (box plots)
   nlohmann::json metrics = nlohmann::json::object();  // evaluator instance -> its metrics
   bool ok() const { return outcome == Outcome::Completed || outcome == Outcome::Stopped; }
 };
@@ -85,6 +86,8 @@ class PNLIDAR_API Executor {
   std::uint64_t frames_done() const;
   std::vector<StageTiming> timings() const;
   StageTiming frame_timing() const;
+  // "frame,frame_ms,<stage>,...": one row per frame, a stage's cell empty when it was skipped.
+  std::string frame_times_csv() const;
   nlohmann::json metrics() const;  // valid after close()
   const ValidatedPipeline& pipeline() const;
 
@@ -95,7 +98,8 @@ class PNLIDAR_API Executor {
 // {"frames": N, "wall_s": x, "frames_per_s": f, "frame": {"mean_ms", ...},
 //  "stages": {"<instance>": {"type", "calls", "mean_ms", "median_ms", "p95_ms", ...}}}
 PNLIDAR_API nlohmann::json timings_json(const RunReport& report);
-// Writes <dir>/metrics.json and <dir>/timings.json, each atomically (temporary + rename).
+// Writes <dir>/metrics.json, <dir>/timings.json and <dir>/frame_times.csv, each atomically
+// (temporary + rename).
 PNLIDAR_API void write_run_outputs(const RunReport& report, const std::filesystem::path& dir);
 // Writes `text` to `path` through a temporary file and a rename, so a reader never sees a
 // half-written file and a crash never destroys the previous version.
