@@ -39,6 +39,7 @@ struct SimulateOptions {
   std::filesystem::path output;
   std::optional<std::uint64_t> frames;
   std::optional<std::uint64_t> seed;
+  std::string sensor;  // empty: the scenario's
   bool quiet = false;
 };
 int simulate(const CommonOptions& common, const SimulateOptions& options);

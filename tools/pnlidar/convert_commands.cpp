@@ -166,6 +166,7 @@ int simulate(const CommonOptions& common, const SimulateOptions& o) {
   std::string params = "scenario: " + quoted(scenario->string());
   if (o.frames) params += fmt::format(", frames: {}", *o.frames);
   if (o.seed) params += fmt::format(", seed: {}", *o.seed);
+  if (!o.sensor.empty()) params += ", sensor: " + quoted(o.sensor);
   return run_conversion(common, "simulate " + o.scenario, "simulate", o.seed.value_or(0), "sources.simulator", params,
                         o.output, o.frames, o.quiet);
 }

@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
   simulatecmd->add_option("--output,-o", sim.output, "Folder to write into")->required();
   simulatecmd->add_option("--frames,-n", sim.frames, "Frames to render (default: the whole scenario)");
   simulatecmd->add_option("--seed", sim.seed, "Noise seed");
+  simulatecmd->add_option("--sensor", sim.sensor, "vlp16, hdl32e, hdl64e, os1-64 or os1-128 (default: the scenario's)");
   simulatecmd->add_flag("--quiet,-q", sim.quiet, "No progress bar or summary");
 
   ConvertOptions conv;

@@ -30,6 +30,7 @@ class SimulatorSource : public Stage {
     c.param<std::int64_t>("first_frame", 0).at_least(0).doc("first frame of the scenario to render");
     c.param<std::int64_t>("frames", 0).at_least(0).doc("frames to render (0: to the end of the scenario)");
     c.param<std::int64_t>("seed", -1).at_least(-1).doc("noise seed; -1 derives it from the pipeline seed");
+    c.param("sensor", "").doc("sensor model replacing the scenario's: vlp16, hdl32e, hdl64e, os1-64, os1-128");
   }
 
   void open(StageContext& ctx, const Params& p) override {
@@ -38,6 +39,13 @@ class SimulatorSource : public Stage {
       scenario = sim::load_scenario(p.get<std::string>("scenario"));
     } catch (const std::exception& e) {
       throw ParamError("scenario", e.what());
+    }
+    if (std::string name = p.get<std::string>("sensor"); !name.empty()) {
+      try {
+        scenario.sensor = sim::sensor_by_name(name);
+      } catch (const std::exception& e) {
+        throw ParamError("sensor", e.what());
+      }
     }
     std::int64_t seed = p.get<std::int64_t>("seed");
     sim_ = std::make_unique<sim::Simulator>(std::move(scenario), seed < 0 ? ctx.seed() : std::uint64_t(seed));

@@ -1,5 +1,6 @@
 // sources.simulator as a stage: frames, aligned ground truth, end of stream, bad input.
 
+#include <algorithm>
 #include <cstring>
 
 #include <gtest/gtest.h>
@@ -52,6 +53,17 @@ TEST(SimulatorStage, IsDeterministicForAGivenSeed) {
   ASSERT_EQ(pa.size(), pb.size());
   EXPECT_EQ(0, std::memcmp(pa.data(), pb.data(), pa.size() * sizeof(Point)));
   EXPECT_TRUE(pa.size() != pc.size() || std::memcmp(pa.data(), pc.data(), pa.size() * sizeof(Point)) != 0);
+}
+
+TEST(SimulatorStage, SwapsTheSensorByParameter) {
+  testing::StageHarness h(tiny(", sensor: hdl64e"));
+  ASSERT_TRUE(h.run());
+  auto cloud = h.output<PointCloud>("cloud");
+  EXPECT_EQ(cloud->header.sensor, "hdl64e");
+  std::uint16_t max_ring = 0;
+  for (const auto& p : cloud->points) max_ring = std::max(max_ring, p.ring);
+  EXPECT_GT(max_ring, 40);  // 64 channels, not 16
+  EXPECT_THROW(testing::StageHarness(tiny(", sensor: vlp17")), ConfigError);
 }
 
 TEST(SimulatorStage, NamesTheScenarioParameterWhenTheFileIsMissing) {
