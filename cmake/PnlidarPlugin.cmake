@@ -120,3 +120,21 @@ function(pnlidar_add_plugin name)
   set_target_properties(${target} PROPERTIES INSTALL_RPATH "${rpath}")
   install(TARGETS ${target} LIBRARY DESTINATION "${dest}")
 endfunction()
+
+# pnlidar_add_plugin_test(<name> PLUGIN <plugin name> SOURCES <src>... [LIBRARIES <lib>...])
+#
+# A GoogleTest executable for a plugin's stages, run through ctest. It loads the plugin the
+# way a pipeline does (the built-in folder), so it depends on the plugin being built first.
+function(pnlidar_add_plugin_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "PLUGIN" "SOURCES;LIBRARIES")
+  if(NOT ARG_SOURCES OR NOT ARG_PLUGIN)
+    message(FATAL_ERROR "pnlidar_add_plugin_test(${name}): PLUGIN and SOURCES are required")
+  endif()
+  if(NOT COMMAND gtest_discover_tests)
+    include(GoogleTest)
+  endif()
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE pnlidar::framework GTest::gtest_main ${ARG_LIBRARIES})
+  add_dependencies(${name} pnlidar_${ARG_PLUGIN})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()

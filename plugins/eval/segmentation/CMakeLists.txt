@@ -6,8 +6,7 @@ set_target_properties(pnlidar_segmentation_score PROPERTIES POSITION_INDEPENDENT
 pnlidar_add_plugin(eval_segmentation SOURCES segmentation_stage.cpp LIBRARIES pnlidar_segmentation_score)
 
 if(PNLIDAR_BUILD_TESTS)
-  add_executable(segmentation_eval_test segmentation_score_test.cpp segmentation_stage_test.cpp)
-  target_link_libraries(segmentation_eval_test PRIVATE pnlidar_segmentation_score pnlidar::framework GTest::gtest_main)
-  add_dependencies(segmentation_eval_test pnlidar_eval_segmentation)
-  gtest_discover_tests(segmentation_eval_test DISCOVERY_TIMEOUT 60)
+  pnlidar_add_plugin_test(segmentation_eval_test PLUGIN eval_segmentation
+                          SOURCES segmentation_score_test.cpp segmentation_stage_test.cpp
+                          LIBRARIES pnlidar_segmentation_score)
 endif()

@@ -6,10 +6,7 @@ set_target_properties(pnlidar_simulator_core PROPERTIES CXX_VISIBILITY_PRESET hi
 pnlidar_add_plugin(io_simulator SOURCES simulator_stage.cpp LIBRARIES pnlidar::simulator_core)
 
 if(PNLIDAR_BUILD_TESTS)
-  add_executable(simulator_stage_test tests/simulator_stage_test.cpp)
-  target_link_libraries(simulator_stage_test PRIVATE pnlidar::framework GTest::gtest_main)
+  pnlidar_add_plugin_test(simulator_stage_test PLUGIN io_simulator SOURCES tests/simulator_stage_test.cpp)
   target_compile_definitions(simulator_stage_test PRIVATE
     PNLIDAR_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/pipelines/scenarios")
-  add_dependencies(simulator_stage_test pnlidar_io_simulator)
-  gtest_discover_tests(simulator_stage_test DISCOVERY_TIMEOUT 60)
 endif()
