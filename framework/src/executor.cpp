@@ -282,6 +282,7 @@ RunReport Executor::run() {
     report.timings = timings();
     report.frame_timing = frame_timing();
     report.frame_times_csv = frame_times_csv();
+    report.run_info = pipeline_json(I.pipeline);
     report.metrics = I.metrics;
   };
   try {

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "pnlidar/executor.h"
+#include "pnlidar/version.h"
 
 namespace pnlidar {
 
@@ -63,10 +64,35 @@ nlohmann::json timings_json(const RunReport& report) {
           {"frame", timing_json(report.frame_timing)}, {"stages", stages}};
 }
 
+namespace {
+nlohmann::json param_json(const ParamValue& v) {
+  return std::visit([](const auto& x) { return nlohmann::json(x); }, v);
+}
+}  // namespace
+
+nlohmann::json pipeline_json(const ValidatedPipeline& vp) {
+  nlohmann::json stages = nlohmann::json::array();
+  for (const auto& s : vp.stages) {
+    nlohmann::json params = nlohmann::json::object();
+    for (const auto& [name, entry] : s.params.all()) params[name] = param_json(entry.value);
+    stages.push_back({{"name", s.config.name}, {"type", s.config.type}, {"library", s.info ? s.info->library : ""},
+                      {"params", params}});
+  }
+  return {{"pipeline", vp.spec.file.string()}, {"name", vp.spec.name},       {"seed", vp.spec.seed},
+          {"overrides", vp.spec.overrides},    {"framework_version", PNLIDAR_VERSION_STRING},
+          {"stages", stages}};
+}
+
 void write_run_outputs(const RunReport& report, const std::filesystem::path& dir) {
   write_file_atomically(dir / "metrics.json", report.metrics.dump(2) + "\n");
   write_file_atomically(dir / "timings.json", timings_json(report).dump(2) + "\n");
   write_file_atomically(dir / "frame_times.csv", report.frame_times_csv);
+  nlohmann::json run = report.run_info;
+  const char* outcomes[] = {"completed", "stopped", "config_error", "runtime_error"};
+  run["outcome"] = outcomes[int(report.outcome)];
+  run["frames"] = report.frames;
+  if (!report.error.empty()) run["error"] = report.error;
+  write_file_atomically(dir / "run.json", run.dump(2) + "\n");
 }
 
 }  // namespace pnlidar

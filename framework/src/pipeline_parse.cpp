@@ -233,6 +233,7 @@ PipelineSpec parse_pipeline_file(const fs::path& file, Diagnostics& d) {
 void apply_overrides(PipelineSpec& spec, const std::vector<std::string>& sets, Diagnostics& d) {
   for (std::size_t i = 0; i < sets.size(); ++i) {
     const std::string& arg = sets[i];
+    spec.overrides.push_back(arg);
     std::string label = fmt::format("--set[{}]", i + 1);
     auto eq = arg.find('=');
     auto dot = arg.find('.');

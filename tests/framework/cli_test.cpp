@@ -88,6 +88,14 @@ TEST(Cli, RunAppliesOverridesAndFrameLimits) {
   ASSERT_EQ(r.code, 0) << r.out;
   std::ifstream m(tmp / "metrics.json");
   EXPECT_EQ(nlohmann::json::parse(m)["total"]["sum"], 30.0);  // 3 * (1 + 2 + 3 + 4)
+  // run.json records what ran: the override and every resolved parameter, defaults too.
+  std::ifstream runfile(tmp / "run.json");
+  auto run = nlohmann::json::parse(runfile);
+  EXPECT_EQ(run["overrides"][0], "double.factor=3");
+  EXPECT_EQ(run["stages"][1]["params"]["factor"], 3.0);
+  EXPECT_EQ(run["stages"][1]["params"]["mode"], "multiply");
+  EXPECT_EQ(run["outcome"], "completed");
+  EXPECT_EQ(run["frames"], 4);
   EXPECT_NE(r.out.find("completed after 4 frames"), std::string::npos) << r.out;
 }
 

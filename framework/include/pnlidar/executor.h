@@ -48,6 +48,7 @@ struct RunReport {
   std::vector<StageTiming> timings;  // in schedule order
   StageTiming frame_timing;          // whole frames: what a robot waits for each scan
   std::string frame_times_csv;       // every frame's and every stage's milliseconds (box plots)
+  nlohmann::json run_info;           // what ran: pipeline, overrides, every stage's resolved parameters
   nlohmann::json metrics = nlohmann::json::object();  // evaluator instance -> its metrics
   bool ok() const { return outcome == Outcome::Completed || outcome == Outcome::Stopped; }
 };
@@ -98,8 +99,11 @@ class PNLIDAR_API Executor {
 // {"frames": N, "wall_s": x, "frames_per_s": f, "frame": {"mean_ms", ...},
 //  "stages": {"<instance>": {"type", "calls", "mean_ms", "median_ms", "p95_ms", ...}}}
 PNLIDAR_API nlohmann::json timings_json(const RunReport& report);
-// Writes <dir>/metrics.json, <dir>/timings.json and <dir>/frame_times.csv, each atomically
-// (temporary + rename).
+// The resolved configuration of a validated pipeline: file, name, seed, overrides, and each
+// stage's type, library and parameters (defaults included), for run.json.
+PNLIDAR_API nlohmann::json pipeline_json(const ValidatedPipeline& pipeline);
+// Writes <dir>/metrics.json, <dir>/timings.json, <dir>/frame_times.csv and <dir>/run.json,
+// each atomically (temporary + rename).
 PNLIDAR_API void write_run_outputs(const RunReport& report, const std::filesystem::path& dir);
 // Writes `text` to `path` through a temporary file and a rename, so a reader never sees a
 // half-written file and a crash never destroys the previous version.

@@ -47,6 +47,7 @@ struct PipelineSpec {
   int workers = 1;                      // background task threads
   std::vector<std::pair<std::filesystem::path, SourceLocation>> plugin_paths;
   std::vector<Wire> graph_inputs;       // streams fed from outside (tests, a ROS node)
+  std::vector<std::string> overrides;   // the --set arguments applied, as given
   std::vector<StageConfig> stages;
 };
 
