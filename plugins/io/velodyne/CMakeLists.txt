@@ -133,12 +133,3 @@ else()
   message(WARNING "velodyne: librosbag not usable (missing: ${_rosbag_missing}; apt-get install "
                   "librosbag-storage-dev); sources.rosbag is not built")
 endif()
-
-if(PNLIDAR_BUILD_BENCHMARKS)
-  find_package(benchmark QUIET)
-  if(benchmark_FOUND)
-    add_executable(velodyne_bench tests/velodyne_bench.cpp tests/synthetic_packets.cpp)
-    target_include_directories(velodyne_bench PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/tests")
-    target_link_libraries(velodyne_bench PRIVATE pnlidar_velodyne_core benchmark::benchmark)
-  endif()
-endif()
