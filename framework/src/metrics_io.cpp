@@ -75,8 +75,13 @@ nlohmann::json pipeline_json(const ValidatedPipeline& vp) {
   for (const auto& s : vp.stages) {
     nlohmann::json params = nlohmann::json::object();
     for (const auto& [name, entry] : s.params.all()) params[name] = param_json(entry.value);
+    nlohmann::json inputs = nlohmann::json::object();
+    if (s.info)
+      for (std::size_t k = 0; k < s.input_streams.size(); ++k)
+        if (s.input_streams[k] >= 0)
+          inputs[s.info->contract.inputs()[k].name] = vp.streams[std::size_t(s.input_streams[k])].name;
     stages.push_back({{"name", s.config.name}, {"type", s.config.type}, {"library", s.info ? s.info->library : ""},
-                      {"params", params}});
+                      {"inputs", inputs}, {"params", params}});
   }
   return {{"pipeline", vp.spec.file.string()}, {"name", vp.spec.name},       {"seed", vp.spec.seed},
           {"overrides", vp.spec.overrides},    {"framework_version", PNLIDAR_VERSION_STRING},

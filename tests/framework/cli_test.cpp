@@ -94,6 +94,7 @@ TEST(Cli, RunAppliesOverridesAndFrameLimits) {
   EXPECT_EQ(run["overrides"][0], "double.factor=3");
   EXPECT_EQ(run["stages"][1]["params"]["factor"], 3.0);
   EXPECT_EQ(run["stages"][1]["params"]["mode"], "multiply");
+  EXPECT_EQ(run["stages"][1]["inputs"]["in"], "src.out");
   EXPECT_EQ(run["outcome"], "completed");
   EXPECT_EQ(run["frames"], 4);
   EXPECT_NE(r.out.find("completed after 4 frames"), std::string::npos) << r.out;
