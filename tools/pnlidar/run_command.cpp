@@ -24,14 +24,12 @@ extern "C" void on_signal(int) {
   if (g_stop.exchange(true)) std::_Exit(130);
 }
 
-// Numbers of one evaluator as "key=value", nested objects as dotted keys; lists are left to
-// metrics.json.
-void flatten_numbers(const nlohmann::json& j, const std::string& prefix, std::vector<std::string>& out) {
+// An evaluator's top-level numbers as "key=value", to keep the summary on one screen;
+// nested breakdowns (range bands, ...) are in metrics.json.
+void flatten_numbers(const nlohmann::json& j, std::vector<std::string>& out) {
   for (auto f = j.begin(); f != j.end(); ++f) {
-    std::string key = prefix.empty() ? f.key() : prefix + "." + f.key();
-    if (f.value().is_object()) flatten_numbers(f.value(), key, out);
-    else if (f.value().is_number_float()) out.push_back(fmt::format("{}={:.4g}", key, f.value().get<double>()));
-    else if (f.value().is_number()) out.push_back(fmt::format("{}={}", key, f.value().dump()));
+    if (f.value().is_number_float()) out.push_back(fmt::format("{}={:.4g}", f.key(), f.value().get<double>()));
+    else if (f.value().is_number()) out.push_back(fmt::format("{}={}", f.key(), f.value().dump()));
   }
 }
 
@@ -39,7 +37,7 @@ void print_metrics(const nlohmann::json& metrics) {
   for (auto it = metrics.begin(); it != metrics.end(); ++it) {
     std::cout << fmt::format("  {} ({}):\n", it.key(), it.value().value("kind", "?"));
     std::vector<std::string> fields;
-    flatten_numbers(it.value(), "", fields);
+    flatten_numbers(it.value(), fields);
     std::string line = "   ";
     for (const auto& f : fields) {
       if (line.size() + f.size() > 96) {
@@ -70,7 +68,7 @@ void print_summary(const ValidatedPipeline& vp, const RunReport& r, const std::f
     std::cout << fmt::format("  {:<{}}  {:<24} {:>7} {:>9.3f} {:>9.3f} {:>9.3f}\n", t.name, width, t.type, t.calls,
                              t.mean_ms, t.median_ms, t.p95_ms);
   if (!r.metrics.empty()) {
-    std::cout << "\nmetrics:\n";
+    std::cout << "\nmetrics (breakdowns in metrics.json):\n";
     print_metrics(r.metrics);
   }
   if (!output.empty())

@@ -1,0 +1,80 @@
+// clustering.depth: Bogoslavskyi & Stachniss range-image clustering as a pipeline stage.
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "core/depth_clusterer.h"
+#include "core/range_image.h"
+#include "pnlidar/plugin.h"
+#include "pnlidar/types/clusters.h"
+#include "pnlidar/types/point_cloud.h"
+
+namespace pnlidar::plugins {
+
+class DepthClusterStage : public Stage {
+ public:
+  static void declare(Contract& c) {
+    c.doc("Depth clustering on a range image (Bogoslavskyi & Stachniss 2016): neighbours join when the angle beta > angle_deg")
+        .category(Category::Clustering);
+    c.input<PointCloud>("cloud", "the points to cluster (usually ground removed); needs rings");
+    c.output<ClusterList>("clusters", "the clusters, as indices into the input cloud");
+    c.param<double>("angle_deg", 10.0).above(0).below(90).unit("deg")
+        .doc("separation angle theta: neighbouring pixels are one object when beta > theta");
+    c.param<std::int64_t>("min_points", 5).at_least(1).doc("clusters with fewer points are dropped");
+    c.param<std::int64_t>("max_points", 30000).at_least(1).doc("clusters with more points are dropped");
+    c.param<std::int64_t>("neighbour_rows", 1).range(1, 16)
+        .doc("rows searched below/above for the nearest occupied pixel (1: the paper's 4-neighbourhood)");
+    c.param<std::int64_t>("neighbour_cols", 1).range(1, 64)
+        .doc("columns searched left/right for the nearest occupied pixel (1: the paper's 4-neighbourhood)");
+    c.param<std::int64_t>("columns", 0).range(0, 100000)
+        .doc("azimuth bins of the range image; 0 = from the sensor in the header (vlp16 1800, hdl64e 2083, ...; unknown 1800)");
+  }
+
+  static void validate(const Params& p, std::vector<ParamIssue>& issues) {
+    if (p.get<std::int64_t>("min_points") > p.get<std::int64_t>("max_points"))
+      issues.push_back({"min_points", "min_points must not exceed max_points"});
+    if (p.get<std::int64_t>("columns") == 1) issues.push_back({"columns", "a range image needs at least 2 columns"});
+  }
+
+  void open(StageContext&, const Params& p) override {
+    seg::DepthClusterParams params;
+    params.angle_deg = p.get<double>("angle_deg");
+    params.min_points = std::size_t(p.get<std::int64_t>("min_points"));
+    params.max_points = std::size_t(p.get<std::int64_t>("max_points"));
+    params.neighbour_rows = int(p.get<std::int64_t>("neighbour_rows"));
+    params.neighbour_cols = int(p.get<std::int64_t>("neighbour_cols"));
+    columns_ = int(p.get<std::int64_t>("columns"));
+    clusterer_ = std::make_unique<seg::DepthClusterer>(params);
+  }
+
+  void process(FrameContext& f) override {
+    std::shared_ptr<const PointCloud> cloud = f.in_ptr<PointCloud>("cloud");
+    if (!cloud) throw std::runtime_error("clustering.depth: nothing arrived on input 'cloud'");
+    if (!cloud->has_ring && !cloud->points.empty())
+      throw std::runtime_error(
+          "clustering.depth needs each point's ring (laser index) to build its range image, and this cloud has none "
+          "(PointCloud::has_ring is false): use a source that provides rings, or another clusterer");
+    auto& out = f.emplace<ClusterList>("clusters");
+    out.header = cloud->header;
+    out.cloud = cloud;
+    if (cloud->points.empty()) return;
+    clusterer_->segment(std::span<const Point>(cloud->points), seg::resolve_columns(columns_, cloud->header.sensor));
+    const seg::ClusterAssembler& found = clusterer_->clusters();
+    out.indices.reserve(found.indices().size());
+    out.offsets.reserve(found.size() + 1);
+    out.boxes.reserve(found.size());
+    out.centroids.reserve(found.size());
+    for (std::size_t k = 0; k < found.size(); ++k) out.add(found.cluster(k));
+  }
+
+ private:
+  int columns_ = 0;
+  std::unique_ptr<seg::DepthClusterer> clusterer_;
+};
+
+}  // namespace pnlidar::plugins
+
+PNLIDAR_PLUGIN(clustering_depth, "Depth clustering on a range image (Bogoslavskyi & Stachniss 2016)") {
+  registrar.add<pnlidar::plugins::DepthClusterStage>("clustering.depth");
+}

@@ -1,0 +1,34 @@
+# clustering.run: Zermas et al. Scan Line Run clustering. Builds on the range image of
+# clustering.depth's core (pnlidar::range_image, configured before this folder).
+if(NOT TARGET pnlidar::range_image)
+  message(FATAL_ERROR "plugins/clustering/run needs plugins/clustering/depth (its range-image core); "
+                      "disable both or neither")
+endif()
+
+add_library(pnlidar_run_core STATIC core/scan_line_run.cpp)
+target_include_directories(pnlidar_run_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core")
+target_link_libraries(pnlidar_run_core PUBLIC pnlidar::range_image)
+target_compile_options(pnlidar_run_core PRIVATE -Wall -Wextra)
+set_target_properties(pnlidar_run_core PROPERTIES
+  POSITION_INDEPENDENT_CODE ON
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
+
+pnlidar_add_plugin(clustering_run SOURCES run_stage.cpp LIBRARIES pnlidar_run_core)
+
+if(PNLIDAR_BUILD_TESTS)
+  set(_shared_data "${PROJECT_SOURCE_DIR}/../shared/data")
+  cmake_path(NORMAL_PATH _shared_data)
+
+  add_executable(run_core_test tests/scan_line_run_test.cpp)
+  target_link_libraries(run_core_test PRIVATE pnlidar_run_core pnlidar_range_image_testing GTest::gtest_main)
+  target_compile_definitions(run_core_test PRIVATE
+    PNLIDAR_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/pipelines/scenarios")
+  gtest_discover_tests(run_core_test DISCOVERY_TIMEOUT 60)
+
+  pnlidar_add_plugin_test(run_stage_test PLUGIN clustering_run SOURCES tests/run_stage_test.cpp)
+  target_compile_definitions(run_stage_test PRIVATE PNLIDAR_SHARED_DATA_DIR="${_shared_data}")
+  # The real-data test reads its PCD with sources.pcd (plugins/io/pcd, configured later).
+  cmake_language(DEFER DIRECTORY "${PROJECT_SOURCE_DIR}" CALL cmake_language EVAL CODE
+    "if(TARGET pnlidar_io_pcd)\n add_dependencies(run_stage_test pnlidar_io_pcd)\nendif()")
+endif()

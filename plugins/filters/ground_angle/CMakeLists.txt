@@ -1,0 +1,34 @@
+# filters.ground_angle: Bogoslavskyi & Stachniss range-image ground removal. Builds on the
+# range image of clustering.depth's core (pnlidar::range_image, configured before this folder).
+if(NOT TARGET pnlidar::range_image)
+  message(FATAL_ERROR "plugins/filters/ground_angle needs plugins/clustering/depth (its range-image core); "
+                      "disable both or neither")
+endif()
+
+add_library(pnlidar_ground_angle_core STATIC core/angle_ground.cpp)
+target_include_directories(pnlidar_ground_angle_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core")
+target_link_libraries(pnlidar_ground_angle_core PUBLIC pnlidar::range_image)
+target_compile_options(pnlidar_ground_angle_core PRIVATE -Wall -Wextra -fno-math-errno -fno-trapping-math)
+set_target_properties(pnlidar_ground_angle_core PROPERTIES
+  POSITION_INDEPENDENT_CODE ON
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
+
+pnlidar_add_plugin(filters_ground_angle SOURCES ground_angle_stage.cpp LIBRARIES pnlidar_ground_angle_core)
+
+if(PNLIDAR_BUILD_TESTS)
+  set(_shared_data "${PROJECT_SOURCE_DIR}/../shared/data")
+  cmake_path(NORMAL_PATH _shared_data)
+
+  add_executable(ground_angle_core_test tests/angle_ground_test.cpp)
+  target_link_libraries(ground_angle_core_test PRIVATE pnlidar_ground_angle_core GTest::gtest_main)
+  gtest_discover_tests(ground_angle_core_test DISCOVERY_TIMEOUT 60)
+
+  pnlidar_add_plugin_test(ground_angle_stage_test PLUGIN filters_ground_angle SOURCES tests/ground_angle_stage_test.cpp LIBRARIES pnlidar::simulator_core)
+  target_compile_definitions(ground_angle_stage_test PRIVATE
+    PNLIDAR_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/pipelines/scenarios"
+    PNLIDAR_SHARED_DATA_DIR="${_shared_data}")
+  # The chain test uses filters.ground_z and the real-data test sources.pcd, both configured later.
+  cmake_language(DEFER DIRECTORY "${PROJECT_SOURCE_DIR}" CALL cmake_language EVAL CODE
+    "foreach(_t pnlidar_filters_ground_z pnlidar_io_pcd)\n if(TARGET \${_t})\n  add_dependencies(ground_angle_stage_test \${_t})\n endif()\nendforeach()")
+endif()

@@ -1,0 +1,29 @@
+# filters.ground_gpf: Zermas et al. Ground Plane Fitting.
+add_library(pnlidar_ground_gpf_core STATIC core/ground_plane_fit.cpp)
+target_include_directories(pnlidar_ground_gpf_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core")
+target_link_libraries(pnlidar_ground_gpf_core PRIVATE Eigen3::Eigen)
+target_compile_features(pnlidar_ground_gpf_core PUBLIC cxx_std_20)
+target_compile_options(pnlidar_ground_gpf_core PRIVATE -Wall -Wextra)
+set_target_properties(pnlidar_ground_gpf_core PROPERTIES
+  POSITION_INDEPENDENT_CODE ON
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
+
+pnlidar_add_plugin(filters_ground_gpf SOURCES ground_gpf_stage.cpp LIBRARIES pnlidar_ground_gpf_core)
+
+if(PNLIDAR_BUILD_TESTS)
+  set(_shared_data "${PROJECT_SOURCE_DIR}/../shared/data")
+  cmake_path(NORMAL_PATH _shared_data)
+
+  add_executable(ground_gpf_core_test tests/ground_plane_fit_test.cpp)
+  target_link_libraries(ground_gpf_core_test PRIVATE pnlidar_ground_gpf_core GTest::gtest_main)
+  gtest_discover_tests(ground_gpf_core_test DISCOVERY_TIMEOUT 60)
+
+  pnlidar_add_plugin_test(ground_gpf_stage_test PLUGIN filters_ground_gpf SOURCES tests/ground_gpf_stage_test.cpp LIBRARIES pnlidar::simulator_core)
+  target_compile_definitions(ground_gpf_stage_test PRIVATE
+    PNLIDAR_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/pipelines/scenarios"
+    PNLIDAR_SHARED_DATA_DIR="${_shared_data}")
+  # The chain test uses filters.ground_z and the real-data test sources.pcd, both configured later.
+  cmake_language(DEFER DIRECTORY "${PROJECT_SOURCE_DIR}" CALL cmake_language EVAL CODE
+    "foreach(_t pnlidar_filters_ground_z pnlidar_io_pcd)\n if(TARGET \${_t})\n  add_dependencies(ground_gpf_stage_test \${_t})\n endif()\nendforeach()")
+endif()
