@@ -7,6 +7,11 @@ add_library(pnlidar_range_image STATIC core/range_image.cpp core/cluster_assembl
 add_library(pnlidar::range_image ALIAS pnlidar_range_image)
 target_include_directories(pnlidar_range_image PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core")
 target_compile_features(pnlidar_range_image PUBLIC cxx_std_20)
+# Framework-side helpers for the stages built on the range image (clustering.depth, .run).
+add_library(pnlidar_range_image_stage INTERFACE)
+add_library(pnlidar::range_image_stage ALIAS pnlidar_range_image_stage)
+target_include_directories(pnlidar_range_image_stage INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/adapter")
+target_link_libraries(pnlidar_range_image_stage INTERFACE pnlidar::range_image)
 
 add_library(pnlidar_depth_core STATIC core/depth_clusterer.cpp)
 target_link_libraries(pnlidar_depth_core PUBLIC pnlidar::range_image)
@@ -21,7 +26,7 @@ foreach(_core IN ITEMS pnlidar_range_image pnlidar_depth_core)
   target_compile_options(${_core} PRIVATE -Wall -Wextra -fno-math-errno -fno-trapping-math)
 endforeach()
 
-pnlidar_add_plugin(clustering_depth SOURCES depth_stage.cpp LIBRARIES pnlidar_depth_core)
+pnlidar_add_plugin(clustering_depth SOURCES depth_stage.cpp LIBRARIES pnlidar_depth_core pnlidar::range_image_stage)
 
 if(PNLIDAR_BUILD_TESTS)
   set(_shared_data "${PROJECT_SOURCE_DIR}/../shared/data")

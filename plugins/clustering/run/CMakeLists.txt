@@ -14,7 +14,7 @@ set_target_properties(pnlidar_run_core PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON)
 
-pnlidar_add_plugin(clustering_run SOURCES run_stage.cpp LIBRARIES pnlidar_run_core)
+pnlidar_add_plugin(clustering_run SOURCES run_stage.cpp LIBRARIES pnlidar_run_core pnlidar::range_image_stage)
 
 if(PNLIDAR_BUILD_TESTS)
   set(_shared_data "${PROJECT_SOURCE_DIR}/../shared/data")

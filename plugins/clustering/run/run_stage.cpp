@@ -6,6 +6,7 @@
 
 #include "core/scan_line_run.h"
 #include "pnlidar/plugin.h"
+#include "range_image_stage.h"
 #include "pnlidar/types/clusters.h"
 #include "pnlidar/types/point_cloud.h"
 #include "range_image.h"
@@ -49,24 +50,12 @@ class RunClusterStage : public Stage {
   }
 
   void process(FrameContext& f) override {
-    std::shared_ptr<const PointCloud> cloud = f.in_ptr<PointCloud>("cloud");
-    if (!cloud) throw std::runtime_error("clustering.run: nothing arrived on input 'cloud'");
-    if (!cloud->has_ring && !cloud->points.empty())
-      throw std::runtime_error(
-          "clustering.run needs each point's ring (laser index) to walk its scan lines, and this cloud has none "
-          "(PointCloud::has_ring is false): use a source that provides rings, or another clusterer");
-    auto& out = f.emplace<ClusterList>("clusters");
-    out.header = cloud->header;
-    out.cloud = cloud;
-    if (cloud->points.empty()) return;
+    auto cloud = range_image_stage::ringed_cloud(f, "clustering.run", "walk its scan lines");
+    if (cloud->points.empty()) return range_image_stage::emit(f, cloud, nullptr);
     clusterer_->segment(std::span<const Point>(cloud->points), seg::resolve_columns(columns_, cloud->header.sensor));
-    const seg::ClusterAssembler& found = clusterer_->clusters();
-    out.indices.reserve(found.indices().size());
-    out.offsets.reserve(found.size() + 1);
-    out.boxes.reserve(found.size());
-    out.centroids.reserve(found.size());
-    for (std::size_t k = 0; k < found.size(); ++k) out.add(found.cluster(k));
+    range_image_stage::emit(f, cloud, &clusterer_->clusters());
   }
+
 
  private:
   int columns_ = 0;

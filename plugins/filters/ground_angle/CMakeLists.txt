@@ -24,7 +24,7 @@ if(PNLIDAR_BUILD_TESTS)
   target_link_libraries(ground_angle_core_test PRIVATE pnlidar_ground_angle_core GTest::gtest_main)
   gtest_discover_tests(ground_angle_core_test DISCOVERY_TIMEOUT 60)
 
-  pnlidar_add_plugin_test(ground_angle_stage_test PLUGIN filters_ground_angle SOURCES tests/ground_angle_stage_test.cpp LIBRARIES pnlidar::simulator_core)
+  pnlidar_add_plugin_test(ground_angle_stage_test PLUGIN filters_ground_angle SOURCES tests/ground_angle_stage_test.cpp LIBRARIES pnlidar::simulator_testing)
   target_compile_definitions(ground_angle_stage_test PRIVATE
     PNLIDAR_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/pipelines/scenarios"
     PNLIDAR_SHARED_DATA_DIR="${_shared_data}")

@@ -9,7 +9,7 @@ if(PNLIDAR_BUILD_TESTS)
   target_link_libraries(ground_z_core_test PRIVATE pnlidar_ground_z_core GTest::gtest_main)
   gtest_discover_tests(ground_z_core_test DISCOVERY_TIMEOUT 60)
 
-  pnlidar_add_plugin_test(ground_z_stage_test PLUGIN filters_ground_z SOURCES tests/ground_z_stage_test.cpp LIBRARIES pnlidar::simulator_core)
+  pnlidar_add_plugin_test(ground_z_stage_test PLUGIN filters_ground_z SOURCES tests/ground_z_stage_test.cpp LIBRARIES pnlidar::simulator_testing)
   target_compile_definitions(ground_z_stage_test PRIVATE
     PNLIDAR_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/pipelines/scenarios")
 endif()

@@ -10,3 +10,9 @@ if(PNLIDAR_BUILD_TESTS)
   target_compile_definitions(simulator_stage_test PRIVATE
     PNLIDAR_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/pipelines/scenarios")
 endif()
+
+# Test helpers on simulated scans for other plugins' tests (ground-removal rates, ...).
+add_library(pnlidar_simulator_testing INTERFACE)
+add_library(pnlidar::simulator_testing ALIAS pnlidar_simulator_testing)
+target_include_directories(pnlidar_simulator_testing INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/testing")
+target_link_libraries(pnlidar_simulator_testing INTERFACE pnlidar::simulator_core)
