@@ -67,12 +67,16 @@ int list_plugins(const CommonOptions& common, bool json) {
                                 {"framework_version", p.framework_version}, {"types", p.types}, {"error", p.error}});
     std::cout << out.dump(2) << "\n";
   } else {
-    std::size_t width = 4;
-    for (const auto* t : registry.types()) width = std::max(width, t->type.size());
-    std::cout << fmt::format("{:<{}}  {:<10}  {:<28}  {}\n", "TYPE", width, "CATEGORY", "LIBRARY", "SUMMARY");
+    std::size_t width = 4, lib_width = 7;
+    for (const auto* t : registry.types()) {
+      width = std::max(width, t->type.size());
+      lib_width = std::max(lib_width, std::filesystem::path(t->library).filename().string().size());
+    }
+    std::cout << fmt::format("{:<{}}  {:<10}  {:<{}}  {}\n", "TYPE", width, "CATEGORY", "LIBRARY", lib_width, "SUMMARY");
     for (const auto* t : registry.types())
-      std::cout << fmt::format("{:<{}}  {:<10}  {:<28}  {}\n", t->type, width, to_string(t->contract.category_value()),
-                               std::filesystem::path(t->library).filename().string(), t->contract.doc_text());
+      std::cout << fmt::format("{:<{}}  {:<10}  {:<{}}  {}\n", t->type, width, to_string(t->contract.category_value()),
+                               std::filesystem::path(t->library).filename().string(), lib_width,
+                               t->contract.doc_text());
     if (registry.types().empty())
       std::cout << fmt::format("(no stage types found; built-in plugin folder: {})\n",
                                StageRegistry::builtin_plugin_dir().string());
