@@ -30,3 +30,9 @@ target_compile_definitions(cli_convert_test PRIVATE
   PNLIDAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PNLIDAR_CLI="$<TARGET_FILE:pnlidar>" PNLIDAR_FIXTURE_DIR="")
 add_dependencies(cli_convert_test pnlidar)
 gtest_discover_tests(cli_convert_test DISCOVERY_TIMEOUT 60)
+
+# The segmentation report tool on real (short) runs.
+add_test(NAME tools.segmentation_report
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/tools/segmentation_report_test.sh" "$<TARGET_FILE:pnlidar>"
+                 "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/segmentation_report")
+set_tests_properties(tools.segmentation_report PROPERTIES TIMEOUT 120)
