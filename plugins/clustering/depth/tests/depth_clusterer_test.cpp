@@ -127,19 +127,6 @@ TEST(DepthClusterer, EmptyInputGivesNoClusters) {
   EXPECT_EQ(d.clusters().size(), 0u);
 }
 
-// Each person is exactly one cluster, and no cluster holds points of both.
-void expect_people_apart(const Scene& s, const std::vector<std::map<std::int32_t, std::size_t>>& ids) {
-  for (std::int32_t person : {1, 2}) {
-    const std::size_t total = points_of(s, person);
-    ASSERT_GT(total, 50u) << "person " << person << " barely seen";
-    std::size_t best = 0;
-    for (const auto& m : ids)
-      if (m.count(person)) best = std::max(best, m.at(person));
-    EXPECT_GE(double(best), 0.95 * double(total)) << "person " << person << " is split";
-  }
-  for (const auto& m : ids) EXPECT_FALSE(m.count(1) && m.count(2)) << "the two people share a cluster";
-}
-
 TEST(DepthClusterer, SeparatesTwoPeopleOneMetreApartAtFiveMetres) {
   const Scene s = render_without_floor(two_people(5.0, 1.0));
   DepthClusterer d;

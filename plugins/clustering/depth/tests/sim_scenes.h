@@ -3,11 +3,14 @@
 // Simulated test scenes for the range-image clusterers: rendered with the built-in simulator,
 // the floor taken out by its per-point ground truth, so a test sees the clusterer alone.
 
+#include <algorithm>
 #include <cstdint>
 #include <map>
 #include <span>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "pnlidar/sim/simulator.hpp"
 
@@ -69,6 +72,19 @@ inline std::size_t points_of(const Scene& s, std::int32_t id) {
   std::size_t n = 0;
   for (std::uint32_t i : s.source) n += s.frame.instance[i] == id;
   return n;
+}
+
+// People 1 and 2 each lie (95% or more) in one cluster, and no cluster holds both.
+inline void expect_people_apart(const Scene& s, const std::vector<std::map<std::int32_t, std::size_t>>& ids) {
+  for (std::int32_t person : {1, 2}) {
+    const std::size_t total = points_of(s, person);
+    ASSERT_GT(total, 50u) << "person " << person << " barely seen";
+    std::size_t best = 0;
+    for (const auto& m : ids)
+      if (m.count(person)) best = std::max(best, m.at(person));
+    EXPECT_GE(double(best), 0.95 * double(total)) << "person " << person << " is split";
+  }
+  for (const auto& m : ids) EXPECT_FALSE(m.count(1) && m.count(2)) << "the two people share a cluster";
 }
 
 }  // namespace pnlidar::seg::testing
