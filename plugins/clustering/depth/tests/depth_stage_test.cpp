@@ -2,9 +2,9 @@
 
 #include <cmath>
 #include <filesystem>
-#include <set>
 #include <string>
 
+#include "pnlidar/testing/cluster_checks.h"
 #include "pnlidar/testing/stage_harness.h"
 #include "pnlidar/types/clusters.h"
 #include "pnlidar/types/point_cloud.h"
@@ -146,17 +146,9 @@ TEST(DepthStage, RealVlp16ScanSmokeTest) {
   auto out = h.output<ClusterList>("clusters");
   ASSERT_TRUE(out);
   EXPECT_GT(out->size(), 3u);
-  std::set<std::uint32_t> seen;
-  for (std::size_t k = 0; k < out->size(); ++k) {
-    EXPECT_GE(out->points_of(k).size(), 5u);
-    EXPECT_LE(out->points_of(k).size(), 30000u);
-    for (std::uint32_t i : out->points_of(k)) {
-      ASSERT_LT(i, cloud->points.size());
-      EXPECT_TRUE(seen.insert(i).second) << "point " << i << " in two clusters";
-    }
-  }
+  const std::size_t covered = testing::expect_disjoint_clusters(*out, 5, 30000);
   // An indoor scan is mostly walls and floor: most points end up in some cluster.
-  EXPECT_GT(seen.size(), cloud->points.size() / 2);
+  EXPECT_GT(covered, cloud->points.size() / 2);
 }
 
 }  // namespace

@@ -2,9 +2,9 @@
 
 #include <cmath>
 #include <filesystem>
-#include <set>
 #include <string>
 
+#include "pnlidar/testing/cluster_checks.h"
 #include "pnlidar/testing/stage_harness.h"
 #include "pnlidar/types/clusters.h"
 #include "pnlidar/types/point_cloud.h"
@@ -120,15 +120,8 @@ TEST(RunStage, RealVlp16ScanSmokeTest) {
   auto out = h.output<ClusterList>("clusters");
   ASSERT_TRUE(out);
   EXPECT_GT(out->size(), 1u);
-  std::set<std::uint32_t> seen;
-  for (std::size_t k = 0; k < out->size(); ++k) {
-    EXPECT_GE(out->points_of(k).size(), 2u);
-    for (std::uint32_t i : out->points_of(k)) {
-      ASSERT_LT(i, cloud->points.size());
-      EXPECT_TRUE(seen.insert(i).second) << "point " << i << " in two clusters";
-    }
-  }
-  EXPECT_GT(seen.size(), cloud->points.size() / 2);
+  const std::size_t covered = testing::expect_disjoint_clusters(*out, 2, 30000);
+  EXPECT_GT(covered, cloud->points.size() / 2);
 }
 
 }  // namespace
