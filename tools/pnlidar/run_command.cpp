@@ -128,7 +128,9 @@ int run_pipeline(const CommonOptions& common, const RunOptions& options) {
       return kExitRuntime;
     }
   }
-  if (!options.quiet) print_summary(executor.pipeline(), report, options.output);
+  // Nothing ran after a failed open: the error alone says it, with no empty timing table.
+  if (!options.quiet && report.outcome != RunReport::Outcome::ConfigError)
+    print_summary(executor.pipeline(), report, options.output);
   switch (report.outcome) {
     case RunReport::Outcome::Completed:
     case RunReport::Outcome::Stopped:
