@@ -34,6 +34,7 @@ find_package(Threads REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS headers)
 
 include(PnlidarPlugin)
+include(PnlidarMachineLearning)
 
 # Before the plugins: each plugin folder registers its own tests.
 if(PNLIDAR_BUILD_TESTS)

@@ -53,6 +53,7 @@ class ExecutorImpl {
   ExecutorImpl(ValidatedPipeline p, ExecutorOptions o)
       : pipeline(std::move(p)), options(std::move(o)), pool(pipeline.spec.workers) {
     streams.resize(pipeline.streams.size());
+    descriptions.resize(pipeline.streams.size());
     for (const auto& r : pipeline.resources) cells.push_back(std::make_unique<ResourceCell>(r.name, r.type));
     runtimes.reserve(pipeline.stages.size());
     for (const auto& vs : pipeline.stages) {
@@ -64,6 +65,7 @@ class ExecutorImpl {
       rt->pipeline_dir = pipeline.spec.dir;
       rt->deterministic = pipeline.spec.deterministic;
       rt->streams = &streams;
+      rt->descriptions = &descriptions;
       rt->emitted.assign(vs.info->contract.outputs().size(), false);
       for (int r : vs.resources) rt->resources.push_back(cells[std::size_t(r)].get());
       rt->expected_frames = &expected_frames;
@@ -83,6 +85,7 @@ class ExecutorImpl {
   ExecutorOptions options;
   TaskPool pool;
   std::vector<Packet> streams;
+  std::vector<nlohmann::json> descriptions;
   std::vector<std::unique_ptr<ResourceCell>> cells;
   std::vector<std::unique_ptr<StageRuntime>> runtimes;
   std::vector<std::unique_ptr<StageTaskQueue>> queues;
@@ -192,6 +195,16 @@ bool Executor::tick(const std::vector<std::pair<std::string, Packet>>& inputs) {
     I.options.on_frame(Progress{I.frames, I.expected_frames, 0.0});
   }
   return true;
+}
+
+void Executor::describe_input(std::string_view name, nlohmann::json description) {
+  auto& I = *impl_;
+  for (int s : I.pipeline.graph_inputs)
+    if (I.pipeline.streams[std::size_t(s)].name == name) {
+      I.descriptions[std::size_t(s)] = std::move(description);
+      return;
+    }
+  throw std::logic_error(fmt::format("'{}' is not an input stream of the pipeline", name));
 }
 
 Packet Executor::stream(std::string_view name) const {

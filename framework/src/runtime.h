@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "pnlidar/log.h"
 #include "pnlidar/pipeline.h"
 #include "pnlidar/plugin.h"
@@ -28,6 +30,7 @@ struct StageRuntime {
   TaskQueue* tasks = nullptr;
   std::vector<ResourceCell*> resources;  // per contract resource
   std::vector<Packet>* streams = nullptr;  // the executor's per-frame stream table
+  std::vector<nlohmann::json>* descriptions = nullptr;  // per stream, what its producer said at open
   std::vector<bool> emitted;               // per output, this frame
   bool end_of_stream = false;
   bool opened = false;

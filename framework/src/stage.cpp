@@ -30,6 +30,27 @@ void StageContext::set_expected_frames(std::uint64_t n) {
   if (rt_.expected_frames) *rt_.expected_frames = n;
 }
 
+void StageContext::describe_output(std::string_view port, nlohmann::json description) {
+  const auto& specs = rt_.contract().outputs();
+  for (std::size_t i = 0; i < specs.size(); ++i)
+    if (specs[i].name == port) {
+      (*rt_.descriptions)[std::size_t(rt_.stage->output_streams[i])] = std::move(description);
+      return;
+    }
+  throw std::logic_error(fmt::format("output '{}' is not declared in the stage's contract", port));
+}
+
+const nlohmann::json& StageContext::input_description(std::string_view port) const {
+  static const nlohmann::json none;
+  const auto& specs = rt_.contract().inputs();
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    if (specs[i].name != port) continue;
+    int s = rt_.stage->input_streams[i];
+    return s < 0 ? none : (*rt_.descriptions)[std::size_t(s)];
+  }
+  throw std::logic_error(fmt::format("input '{}' is not declared in the stage's contract", port));
+}
+
 ResourceCell* StageContext::resource_cell(std::string_view name, std::string_view type) const {
   const auto& specs = rt_.contract().resources();
   for (std::size_t i = 0; i < specs.size(); ++i) {

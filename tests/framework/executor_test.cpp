@@ -188,6 +188,29 @@ TEST(Executor, AnExceptionInOpenIsAConfigurationErrorNamingTheStage) {
       << r.error;
 }
 
+TEST(Executor, AConsumerSeesWhatItsProducerAnnouncedAtOpen) {
+  const char* stages = R"(
+  - name: src
+    type: fixture.counter
+    params: {count: 2, unit: m}
+  - name: x2
+    type: fixture.scale
+    inputs: {in: src.out}
+    params: {expect_unit: m}
+)";
+  auto good = load(stages);
+  Executor ok(std::move(good->pipeline));
+  EXPECT_EQ(ok.run().outcome, RunReport::Outcome::Completed);
+
+  auto bad = load(stages, {"x2.expect_unit=s"});
+  Executor refused(std::move(bad->pipeline));
+  RunReport r = refused.run();
+  EXPECT_EQ(r.outcome, RunReport::Outcome::ConfigError);
+  EXPECT_NE(r.error.find("stage 'x2' (fixture.scale): open failed: input 'in' is announced in m, not s"),
+            std::string::npos)
+      << r.error;
+}
+
 TEST(Executor, AParamErrorInOpenPointsAtTheParameter) {
   auto l = load(R"(
   - name: boom

@@ -22,6 +22,14 @@ params: {factor: 4, mode: add}
   EXPECT_DOUBLE_EQ(out->value, 5.5);
 }
 
+TEST(StageHarness, DescribesAnInputAsItsProducerWould) {
+  StageHarness h("type: fixture.scale\nparams: {expect_unit: m}",
+                 testing::StageHarnessOptions{{fixture("good")}, {}, {{"in", {{"unit", "m"}}}}});
+  h.push("in", std::make_shared<fixture::Number>(2.0));
+  ASSERT_TRUE(h.run());
+  EXPECT_DOUBLE_EQ(h.output<fixture::Number>("out")->value, 4.0);
+}
+
 TEST(StageHarness, SkipsTheStageWhenARequiredInputIsMissing) {
   StageHarness h("type: fixture.scale", {fixture("good")});
   ASSERT_TRUE(h.run());

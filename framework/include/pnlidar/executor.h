@@ -72,6 +72,9 @@ class PNLIDAR_API Executor {
   // reported end of stream (nothing downstream ran). Throws RuntimeError naming the stage
   // and frame when a stage fails.
   bool tick(const std::vector<std::pair<std::string, Packet>>& inputs = {});
+  // Before open(): what graph input stream `name` will carry, as a producer stage would say
+  // it with StageContext::describe_output (for hosts and test harnesses feeding the graph).
+  void describe_input(std::string_view name, nlohmann::json description);
   // What stream `name` carried in the last frame (nullptr if nothing).
   Packet stream(std::string_view name) const;
   // Resets every stage's state (trackers, learners).

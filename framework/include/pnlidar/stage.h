@@ -50,6 +50,13 @@ class PNLIDAR_API StageContext {
   // True once the run was asked to stop (Ctrl-C, --frames reached): long loops may end early.
   bool stop_requested() const;
 
+  // Producers, in open(): what output `port` will carry (a feature signature, a dimension),
+  // so that stages downstream can refuse a mismatch in their own open(), before any frame.
+  void describe_output(std::string_view port, nlohmann::json description);
+  // Consumers, in open(): what the producer of input `port` said it will carry; null when it
+  // said nothing or the port is unwired. Stages open in schedule order, producers first.
+  const nlohmann::json& input_description(std::string_view port) const;
+
  private:
   ResourceCell* resource_cell(std::string_view name, std::string_view type) const;
   StageRuntime& rt_;

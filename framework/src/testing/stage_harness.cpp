@@ -57,13 +57,21 @@ ValidatedPipeline build(std::string_view yaml, const std::vector<std::filesystem
 
 StageHarness::StageHarness(std::string_view stage_yaml, std::vector<std::filesystem::path> plugin_paths,
                            std::filesystem::path output_dir)
-    : state_(std::make_unique<State>()) {
+    : StageHarness(stage_yaml, StageHarnessOptions{std::move(plugin_paths), std::move(output_dir), {}}) {}
+
+StageHarness::StageHarness(std::string_view stage_yaml, StageHarnessOptions o) : state_(std::make_unique<State>()) {
   Diagnostics d;
-  ValidatedPipeline vp = build(stage_yaml, plugin_paths, state_->registry, state_->stage, d);
+  ValidatedPipeline vp = build(stage_yaml, o.plugin_paths, state_->registry, state_->stage, d);
   if (!d.empty()) throw ConfigError(std::move(d));
   ExecutorOptions options;
-  options.output_dir = std::move(output_dir);
+  options.output_dir = std::move(o.output_dir);
   state_->executor = std::make_unique<Executor>(std::move(vp), std::move(options));
+  for (auto& [port, description] : o.input_descriptions) {
+    std::string stream = port;
+    for (const auto& w : state_->stage.inputs)
+      if (w.port == port) stream = w.stream;
+    state_->executor->describe_input(stream, std::move(description));
+  }
   state_->executor->open();
 }
 

@@ -26,11 +26,21 @@ namespace pnlidar::testing {
 //
 // Inputs not wired in the snippet are fed by push(); outputs are read back by port name.
 // Stage types come from the built-in plugin folder, PNLIDAR_PLUGIN_PATH and `plugin_paths`.
+struct StageHarnessOptions {
+  std::vector<std::filesystem::path> plugin_paths;
+  std::filesystem::path output_dir;
+  // What each input port carries, as its producer would announce it in open() (see
+  // StageContext::describe_output): for stages that check their inputs when they open.
+  std::vector<std::pair<std::string, nlohmann::json>> input_descriptions;
+};
+
 class StageHarness {
  public:
   PNLIDAR_API explicit StageHarness(std::string_view stage_yaml,
                                     std::vector<std::filesystem::path> plugin_paths = {},
                                     std::filesystem::path output_dir = {});
+  // Opens the stage (throws ConfigError as a pipeline would).
+  PNLIDAR_API StageHarness(std::string_view stage_yaml, StageHarnessOptions options);
   PNLIDAR_API ~StageHarness();
 
   // The configuration problems of a snippet (empty when it is valid).

@@ -1,0 +1,36 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+#include "pnlidar/payload.h"
+
+namespace pnlidar {
+
+// A trained human/non-human classifier, of any family. Classifier stages publish theirs as
+// a resource so that evaluators and learners can score held-out data with the model of
+// each round without knowing the family. Immutable once published; thread-safe to use.
+class PNLIDAR_API ClassifierModel : public Payload {
+ public:
+  PNLIDAR_PAYLOAD("pnlidar.ClassifierModel");
+  nlohmann::json to_json() const override;
+
+  virtual std::string_view family() const = 0;  // "svm", "random_trees", ...
+  // P(human) for each of rows.size()/dimension rows (row-major) into `out`.
+  virtual void predict(std::span<const float> rows, std::span<float> out) const = 0;
+  // Writes the model file atomically (a temporary file, then a rename).
+  virtual void save(const std::filesystem::path& path) const = 0;
+
+  std::string signature;       // feature signature the model was trained on
+  std::uint32_t dimension = 0;
+  std::int64_t round = 0;      // training round (0: initial or offline)
+  std::uint64_t positives = 0, negatives = 0;  // samples it was trained on
+  nlohmann::json training = nlohmann::json::object();  // family-specific facts (C, gamma, trees, ...)
+};
+
+}  // namespace pnlidar
