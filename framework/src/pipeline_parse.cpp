@@ -16,8 +16,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kTopKeys = {"schema", "name", "description", "seed", "frames",
-                                           "execution", "plugin_paths", "inputs", "stages"};
+const std::vector<std::string> kTopKeys = {"schema", "name",   "description", "extends", "set", "seed",
+                                           "frames", "execution", "plugin_paths", "inputs", "stages"};
+constexpr int kMaxExtendsDepth = 8;
 const std::vector<std::string> kStageKeys = {"name", "type", "inputs", "outputs", "params", "resources"};
 const std::vector<std::string> kExecutionKeys = {"deterministic", "workers"};
 
@@ -127,9 +128,69 @@ StageConfig read_stage_config(const ConfigNode& n, std::size_t index, Diagnostic
   return st;
 }
 
+// One <stage>.<param>=<value> (or <stage>.type=<type>) written at `at`.
+void apply_override(PipelineSpec& spec, const std::string& arg, const SourceLocation& at, Diagnostics& d);
 
-PipelineSpec parse_pipeline_text(const std::string& text, const std::string& file_label, const fs::path& dir,
-                                 Diagnostics& d) {
+namespace {
+
+PipelineSpec parse_pipeline_text_at(const std::string& text, const std::string& file_label, const fs::path& dir,
+                                    Diagnostics& d, int depth);
+
+PipelineSpec parse_pipeline_file_at(const fs::path& file, Diagnostics& d, int depth, const SourceLocation& from) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) {
+    std::error_code ec;
+    std::string why = fs::exists(file, ec) ? "cannot be read" : "no such file";
+    if (from.known()) d.add(from, fmt::format("cannot open the pipeline it extends, {}: {}", file.string(), why));
+    else d.add(SourceLocation{file.string(), 0, 0}, "cannot open pipeline: " + why);
+    PipelineSpec spec;
+    spec.file = file;
+    return spec;
+  }
+  std::stringstream ss;
+  ss << in.rdbuf();
+  fs::path dir = file.parent_path();
+  if (dir.empty()) dir = ".";
+  return parse_pipeline_text_at(ss.str(), file.string(), dir, d, depth);
+}
+
+// `extends: base.yaml`: start from the base pipeline; this file's keys replace the base's,
+// its stages are added, and its `set:` entries change the base's stages like --set does.
+void read_base(const ConfigNode& root, PipelineSpec& spec, Diagnostics& d, int depth) {
+  const ConfigNode* base = root.find("extends");
+  if (!base) return;
+  if (!base->is_scalar() || base->scalar.empty()) {
+    d.add(base->where, "'extends' must be the path of another pipeline file");
+    return;
+  }
+  if (depth >= kMaxExtendsDepth) {
+    d.add(base->where, fmt::format("'extends' goes {} files deep: is there a cycle?", kMaxExtendsDepth));
+    return;
+  }
+  fs::path path(base->scalar);
+  if (path.is_relative()) path = spec.dir / path;
+  PipelineSpec b = parse_pipeline_file_at(path.lexically_normal(), d, depth + 1, base->where);
+  b.file = spec.file;
+  b.dir = spec.dir;
+  spec = std::move(b);
+}
+
+void add_own_stages(PipelineSpec& spec, std::vector<StageConfig> own, Diagnostics& d) {
+  for (auto& st : own) {
+    bool taken = false;
+    for (const auto& existing : spec.stages)
+      if (existing.name == st.name && !st.name.empty()) {
+        d.add(Diagnostic{st.where, st.name, {},
+                         fmt::format("stage '{}' is already in the pipeline this one extends ({}); change it "
+                                     "with 'set:' instead", st.name, existing.where.str())});
+        taken = true;
+      }
+    if (!taken) spec.stages.push_back(std::move(st));
+  }
+}
+
+PipelineSpec parse_pipeline_text_at(const std::string& text, const std::string& file_label, const fs::path& dir,
+                                    Diagnostics& d, int depth) {
   PipelineSpec spec;
   spec.file = file_label;
   spec.dir = dir;
@@ -146,11 +207,21 @@ PipelineSpec parse_pipeline_text(const std::string& text, const std::string& fil
   else if (!schema->is_scalar() || schema->scalar != kPipelineSchema)
     d.add(schema->where, fmt::format("unsupported schema '{}'; this framework reads '{}'", schema->scalar,
                                      kPipelineSchema));
+  read_base(root, spec, d, depth);
+  const bool extends = root.find("extends") != nullptr;
+  std::vector<StageConfig> own_stages;
+  const ConfigNode* own_sets = nullptr;
 
   for (std::size_t i = 0; i < root.entries.size(); ++i) {
     const auto& [key, v] = root.entries[i];
     const SourceLocation& kw = root.key_where[i];
-    if (key == "schema") continue;
+    if (key == "schema" || key == "extends") continue;
+    if (key == "set") {
+      if (!v.is_sequence()) d.add(v.where, "'set' must be a list of <stage>.<param>=<value> entries");
+      else if (!extends) d.add(kw, "'set' changes the pipeline named by 'extends', and there is none");
+      else own_sets = &v;
+      continue;
+    }
     if (key == "name") spec.name = v.scalar;
     else if (key == "description") spec.description = v.scalar;
     else if (key == "seed") {
@@ -204,82 +275,88 @@ PipelineSpec parse_pipeline_text(const std::string& text, const std::string& fil
         d.add(v.where, "'stages' must be a list");
         continue;
       }
-      for (std::size_t s = 0; s < v.items.size(); ++s) spec.stages.push_back(read_stage_config(v.items[s], s, d));
+      for (std::size_t s = 0; s < v.items.size(); ++s) own_stages.push_back(read_stage_config(v.items[s], s, d));
     } else {
       unknown_key(d, kw, key, kTopKeys, "the pipeline");
     }
   }
-  if (!root.find("stages")) d.add(top, "missing 'stages'");
+  if (extends) add_own_stages(spec, std::move(own_stages), d);
+  else {
+    spec.stages = std::move(own_stages);
+    if (!root.find("stages")) d.add(top, "missing 'stages'");
+  }
+  if (own_sets)
+    for (const auto& item : own_sets->items) {
+      if (!item.is_scalar()) d.add(item.where, "'set' entries must be <stage>.<param>=<value>");
+      else apply_override(spec, item.scalar, item.where, d);
+    }
   return spec;
 }
 
+}  // namespace
+
+PipelineSpec parse_pipeline_text(const std::string& text, const std::string& file_label, const fs::path& dir,
+                                 Diagnostics& d) {
+  return parse_pipeline_text_at(text, file_label, dir, d, 0);
+}
+
 PipelineSpec parse_pipeline_file(const fs::path& file, Diagnostics& d) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
-    std::error_code ec;
-    std::string why = fs::exists(file, ec) ? "cannot be read" : "no such file";
-    d.add(SourceLocation{file.string(), 0, 0}, "cannot open pipeline: " + why);
-    PipelineSpec spec;
-    spec.file = file;
-    return spec;
-  }
-  std::stringstream ss;
-  ss << in.rdbuf();
-  fs::path dir = file.parent_path();
-  if (dir.empty()) dir = ".";
-  return parse_pipeline_text(ss.str(), file.string(), dir, d);
+  return parse_pipeline_file_at(file, d, 0, SourceLocation{});
 }
 
 void apply_overrides(PipelineSpec& spec, const std::vector<std::string>& sets, Diagnostics& d) {
   for (std::size_t i = 0; i < sets.size(); ++i) {
-    const std::string& arg = sets[i];
-    spec.overrides.push_back(arg);
-    std::string label = fmt::format("--set[{}]", i + 1);
-    auto eq = arg.find('=');
-    auto dot = arg.find('.');
-    if (eq == std::string::npos || dot == std::string::npos || dot > eq) {
-      d.add(SourceLocation{label, 1, 1},
-            fmt::format("'{}' is not of the form <stage>.<param>=<value> or <stage>.type=<type>", arg));
-      continue;
-    }
-    std::string stage = arg.substr(0, dot);
-    std::string key = arg.substr(dot + 1, eq - dot - 1);
-    std::string value = arg.substr(eq + 1);
-    SourceLocation key_at{label, 1, int(dot) + 2};
-    SourceLocation value_at{label, 1, int(eq) + 2};
-    StageConfig* target = nullptr;
-    for (auto& st : spec.stages)
-      if (st.name == stage) target = &st;
-    if (!target) {
-      std::vector<std::string> names;
-      for (auto& st : spec.stages) names.push_back(st.name);
-      std::string hint = did_you_mean(stage, names);
-      d.add(SourceLocation{label, 1, 1},
-            fmt::format("no stage named '{}' in {}{}", stage, spec.file.string(),
-                        hint.empty() ? fmt::format(" (stages: {})", fmt::join(names, ", "))
-                                     : fmt::format("; did you mean '{}'?", hint)));
-      continue;
-    }
-    if (key == "type") {
-      target->type = value;
-      target->type_where = value_at;
-      target->type_overridden = true;
-      continue;
-    }
-    if (key.starts_with("params.")) key = key.substr(7);
-    if (key.empty()) {
-      d.add(key_at, "no parameter name given");
-      continue;
-    }
-    ConfigNode node = parse_yaml_value(value, value_at, d);
-    node.where = value_at;
-    bool replaced = false;
-    for (auto& [k, v] : target->params.entries)
-      if (k == key) v = node, replaced = true;
-    if (!replaced) {
-      target->params.entries.emplace_back(key, node);
-      target->params.key_where.push_back(key_at);
-    }
+    spec.overrides.push_back(sets[i]);
+    apply_override(spec, sets[i], SourceLocation{fmt::format("--set[{}]", i + 1), 1, 1}, d);
+  }
+}
+
+void apply_override(PipelineSpec& spec, const std::string& arg, const SourceLocation& at, Diagnostics& d) {
+  const std::string label = at.file;
+  const int col0 = at.column - 1;
+  auto eq = arg.find('=');
+  auto dot = arg.find('.');
+  if (eq == std::string::npos || dot == std::string::npos || dot > eq) {
+    d.add(at, fmt::format("'{}' is not of the form <stage>.<param>=<value> or <stage>.type=<type>", arg));
+    return;
+  }
+  std::string stage = arg.substr(0, dot);
+  std::string key = arg.substr(dot + 1, eq - dot - 1);
+  std::string value = arg.substr(eq + 1);
+  SourceLocation key_at{label, at.line, col0 + int(dot) + 2};
+  SourceLocation value_at{label, at.line, col0 + int(eq) + 2};
+  StageConfig* target = nullptr;
+  for (auto& st : spec.stages)
+    if (st.name == stage) target = &st;
+  if (!target) {
+    std::vector<std::string> names;
+    for (auto& st : spec.stages) names.push_back(st.name);
+    std::string hint = did_you_mean(stage, names);
+    d.add(at,
+          fmt::format("no stage named '{}' in {}{}", stage, spec.file.string(),
+                      hint.empty() ? fmt::format(" (stages: {})", fmt::join(names, ", "))
+                                   : fmt::format("; did you mean '{}'?", hint)));
+    return;
+  }
+  if (key == "type") {
+    target->type = value;
+    target->type_where = value_at;
+    target->type_overridden = true;
+    return;
+  }
+  if (key.starts_with("params.")) key = key.substr(7);
+  if (key.empty()) {
+    d.add(key_at, "no parameter name given");
+    return;
+  }
+  ConfigNode node = parse_yaml_value(value, value_at, d);
+  node.where = value_at;
+  bool replaced = false;
+  for (auto& [k, v] : target->params.entries)
+    if (k == key) v = node, replaced = true;
+  if (!replaced) {
+    target->params.entries.emplace_back(key, node);
+    target->params.key_where.push_back(key_at);
   }
 }
 

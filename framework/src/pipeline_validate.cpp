@@ -158,8 +158,11 @@ void validate_params(ValidatedStage& vs, const PipelineSpec& spec, Diagnostics& 
                               : fmt::format("unknown parameter '{}'; did you mean '{}'?", key, hint));
       continue;
     }
-    // Paths from --set are relative to where the command runs; from a file, to the file.
+    // Paths from --set are relative to where the command runs; from a file, to that file
+    // (a pipeline named by `extends` may sit in another folder).
     fs::path base = value.where.file.starts_with("--set") ? fs::current_path() : spec.dir;
+    if (!value.where.file.empty() && value.where.file != spec.file.string() && !value.where.file.starts_with("--set"))
+      base = fs::path(value.where.file).parent_path();
     ParamValue v;
     if (auto e = convert(value, *p, base, v); !e.empty()) {
       scope.error(value.where, fmt::format("params.{} = {}; {} ({})", key, shown(value), e, to_string(p->type())));

@@ -2,6 +2,7 @@
 // of them at once, each at its exact file:line:col with the stage's name and type.
 
 #include "pnlidar/pipeline.h"
+#include "pnlidar/testing/scratch_dir.h"
 #include "test_support.h"
 
 namespace pnlidar::test {
@@ -268,6 +269,98 @@ TEST(PipelineValidation, ReadsPipelineFilesAndNamesAMissingOne) {
   } catch (const ConfigError& e) {
     EXPECT_TRUE(has(e.diagnostics(), "/no/such/pipeline.yaml: cannot open pipeline: no such file"));
   }
+}
+
+
+ValidatedPipeline load_file(const std::filesystem::path& file, StageRegistry& registry,
+                            std::vector<std::string> sets = {}) {
+  LoadOptions options;
+  options.default_plugins = false;
+  options.plugin_paths = {fixture("good")};
+  options.sets = std::move(sets);
+  return load_pipeline(file, options, registry);
+}
+
+Diagnostics file_problems(const std::filesystem::path& file) {
+  StageRegistry registry;
+  try {
+    load_file(file, registry);
+  } catch (const ConfigError& e) {
+    return e.diagnostics();
+  }
+  return {};
+}
+
+const char* kBase = R"(schema: pnlidar.pipeline/v1
+name: base
+seed: 3
+stages:
+  - name: src
+    type: fixture.counter
+    params: {count: 4}
+  - name: scale
+    type: fixture.scale
+    inputs: {in: src.out}
+  - name: check
+    type: fixture.fail
+    params: {when: close, file: data/x.txt}
+)";
+
+TEST(PipelineExtends, StartsFromTheBaseChangesItWithSetAndAddsStages) {
+  testing::ScratchDir dir;
+  dir.write("bases/base.yaml", kBase);
+  auto child = dir.write("variant.yaml", R"(schema: pnlidar.pipeline/v1
+extends: bases/base.yaml
+name: variant
+set:
+  - scale.factor=5
+  - src.count=2
+stages:
+  - name: total
+    type: fixture.sum
+    inputs: {in: scale.out}
+)");
+  StageRegistry registry;
+  ValidatedPipeline vp = load_file(child, registry, {"scale.mode=add"});
+  EXPECT_EQ(vp.spec.name, "variant");
+  EXPECT_EQ(vp.spec.seed, 3u);
+  std::map<std::string, const ValidatedStage*> by_name;
+  for (const auto& s : vp.stages) by_name[s.config.name] = &s;
+  ASSERT_EQ(by_name.size(), 4u);
+  EXPECT_DOUBLE_EQ(by_name["scale"]->params.get<double>("factor"), 5.0);
+  EXPECT_EQ(by_name["scale"]->params.get<std::string>("mode"), "add");  // the command line still applies
+  EXPECT_EQ(by_name["src"]->params.get<std::int64_t>("count"), 2);
+  // A path written in the base resolves against the base's folder, not the variant's.
+  EXPECT_EQ(std::filesystem::path(by_name["check"]->params.get<std::string>("file")),
+            (dir.path() / "bases/data/x.txt").lexically_normal());
+}
+
+TEST(PipelineExtends, ABadSetEntryIsReportedWhereItIsWritten) {
+  testing::ScratchDir dir;
+  dir.write("base.yaml", kBase);
+  auto child = dir.write("variant.yaml", "schema: pnlidar.pipeline/v1\nextends: base.yaml\nset:\n  - scale.factor=-1\n  - scael.factor=2\n");
+  Diagnostics d = file_problems(child);
+  const std::string f = child.string();
+  EXPECT_TRUE(has(d, f + ":4:18: stage 'scale' (fixture.scale): params.factor = -1; must be > 0")) << d.str();
+  EXPECT_TRUE(has(d, f + ":5:5: no stage named 'scael'")) << d.str();
+  EXPECT_TRUE(has(d, "did you mean 'scale'?")) << d.str();
+}
+
+TEST(PipelineExtends, RefusesACycleADuplicateStageAMissingBaseAndSetWithoutBase) {
+  testing::ScratchDir dir;
+  auto a = dir.write("a.yaml", "schema: pnlidar.pipeline/v1\nextends: b.yaml\n");
+  dir.write("b.yaml", "schema: pnlidar.pipeline/v1\nextends: a.yaml\n");
+  EXPECT_TRUE(has(file_problems(a), "is there a cycle?"));
+
+  dir.write("base.yaml", kBase);
+  auto dup = dir.write("dup.yaml", "schema: pnlidar.pipeline/v1\nextends: base.yaml\nstages:\n  - name: src\n    type: fixture.counter\n");
+  EXPECT_TRUE(has(file_problems(dup), "stage 'src' is already in the pipeline this one extends"));
+
+  auto missing = dir.write("missing.yaml", "schema: pnlidar.pipeline/v1\nextends: nowhere.yaml\n");
+  EXPECT_TRUE(has(file_problems(missing), missing.string() + ":2:10: cannot open the pipeline it extends"));
+
+  auto lonely = dir.write("lonely.yaml", "schema: pnlidar.pipeline/v1\nset: [x.y=1]\nstages: []\n");
+  EXPECT_TRUE(has(file_problems(lonely), "'set' changes the pipeline named by 'extends', and there is none"));
 }
 
 }  // namespace
