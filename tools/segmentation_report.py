@@ -14,36 +14,14 @@ frame_times.csv. Plots need python3-matplotlib (Debian); the table needs nothing
 """
 import argparse
 import csv
-import json
 import os
 import statistics
 import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-
-
-def load_run(path):
-    try:
-        with open(os.path.join(path, "run.json")) as f:
-            run = json.load(f)
-        with open(os.path.join(path, "metrics.json")) as f:
-            metrics = json.load(f)
-    except OSError as e:
-        sys.exit(f"{path}: not a pnlidar run folder ({e.strerror}: {e.filename})")
-    return run, metrics
-
-
-def stage_by_name(run, name):
-    for s in run["stages"]:
-        if s["name"] == name:
-            return s
-    return None
-
-
-def producer_of(run, stream):
-    """The stage whose output is `stream` ("<stage>.<port>")."""
-    return stage_by_name(run, stream.split(".")[0])
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from pnlidar_runs import load_run, producer_of, stage_by_name  # noqa: E402
 
 
 def describe_ground(stage):

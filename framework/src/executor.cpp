@@ -207,6 +207,14 @@ void Executor::describe_input(std::string_view name, nlohmann::json description)
   throw std::logic_error(fmt::format("'{}' is not an input stream of the pipeline", name));
 }
 
+const nlohmann::json& Executor::stream_description(std::string_view name) const {
+  static const nlohmann::json none;
+  const auto& I = *impl_;
+  for (std::size_t s = 0; s < I.pipeline.streams.size(); ++s)
+    if (I.pipeline.streams[s].name == name) return I.descriptions[s];
+  return none;
+}
+
 Packet Executor::stream(std::string_view name) const {
   const auto& I = *impl_;
   for (std::size_t s = 0; s < I.pipeline.streams.size(); ++s)

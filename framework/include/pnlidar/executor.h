@@ -75,6 +75,8 @@ class PNLIDAR_API Executor {
   // Before open(): what graph input stream `name` will carry, as a producer stage would say
   // it with StageContext::describe_output (for hosts and test harnesses feeding the graph).
   void describe_input(std::string_view name, nlohmann::json description);
+  // After open(): what the producer of stream `name` announced (null if nothing).
+  const nlohmann::json& stream_description(std::string_view name) const;
   // What stream `name` carried in the last frame (nullptr if nothing).
   Packet stream(std::string_view name) const;
   // Resets every stage's state (trackers, learners).

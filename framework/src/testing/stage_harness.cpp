@@ -98,6 +98,13 @@ bool StageHarness::run() {
   return state_->executor->tick(inputs);
 }
 
+const nlohmann::json& StageHarness::output_description(const std::string& port) const {
+  std::string stream = state_->stage.name + "." + port;
+  for (const auto& w : state_->stage.outputs)
+    if (w.port == port) stream = w.stream;
+  return state_->executor->stream_description(stream);
+}
+
 Packet StageHarness::output_packet(const std::string& port) const {
   std::string stream = state_->stage.name + "." + port;
   for (const auto& w : state_->stage.outputs)

@@ -51,6 +51,8 @@ class StageHarness {
   // Runs one frame with what was pushed; false when the stage (a source) ended.
   PNLIDAR_API bool run();
   PNLIDAR_API Packet output_packet(const std::string& port) const;
+  // What the stage announced for output `port` in open() (null if nothing).
+  PNLIDAR_API const nlohmann::json& output_description(const std::string& port) const;
   template <PayloadType T>
   std::shared_ptr<const T> output(const std::string& port) const {
     return payload_cast<T>(output_packet(port));

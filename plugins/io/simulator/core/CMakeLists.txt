@@ -59,7 +59,9 @@ if(NOT DEFINED BUILD_TESTING OR BUILD_TESTING)
       tests/sensor_test.cpp
       tests/test_support.cpp
     )
-    target_include_directories(simulator_core_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+    # pnlidar/testing/allocation_counter.h is header-only: no framework to link.
+    target_include_directories(simulator_core_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src
+                               ${CMAKE_CURRENT_SOURCE_DIR}/../../../../framework/include)
     target_link_libraries(simulator_core_test PRIVATE pnlidar_simulator_core GTest::gtest_main)
     target_compile_definitions(simulator_core_test PRIVATE
       PNLIDAR_SIM_SCENARIO_DIR="${PNLIDAR_SIM_SCENARIO_DIR}")

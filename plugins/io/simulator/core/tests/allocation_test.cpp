@@ -2,26 +2,10 @@
 // simulator runs inside a real-time pipeline.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
 
 #include "test_support.hpp"
+#include "pnlidar/testing/allocation_counter.h"
 
-namespace {
-std::atomic<std::size_t> g_allocations{0};
-}
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace pnlidar::sim {
 namespace {
@@ -30,9 +14,9 @@ TEST(Allocation, RenderingAStationaryAtriumAllocatesNothingAfterTheFirstFrame) {
   Simulator simulator(testing::load_named("atrium_stationary.yaml"), 1);
   Frame frame;
   simulator.render(0, frame);
-  const std::size_t before = g_allocations.load();
+  const std::size_t before = pnlidar::testing::heap_allocations.load();
   for (std::size_t k : {1u, 2u, 700u, 3000u, 11999u}) simulator.render(k, frame);
-  EXPECT_EQ(g_allocations.load() - before, 0u);
+  EXPECT_EQ(pnlidar::testing::heap_allocations.load() - before, 0u);
 }
 
 }  // namespace

@@ -1,0 +1,36 @@
+# eval.classification: detections scored against labelled boxes (paper Sec. 7.3.1).
+
+# The scoring core, framework-free; other plugins (a learner's held-out evaluation) link it
+# as pnlidar::classification_score.
+add_library(pnlidar_classification_score STATIC core/classification_score.cpp core/precision_recall.cpp)
+add_library(pnlidar::classification_score ALIAS pnlidar_classification_score)
+target_include_directories(pnlidar_classification_score PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core")
+set_target_properties(pnlidar_classification_score PROPERTIES POSITION_INDEPENDENT_CODE ON
+                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+# The PNG drawing, kept apart so that the core needs no OpenCV.
+add_library(pnlidar_classification_pr_plot STATIC plot/pr_plot.cpp)
+target_include_directories(pnlidar_classification_pr_plot PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/plot")
+target_link_libraries(pnlidar_classification_pr_plot
+                      PUBLIC pnlidar_classification_score
+                      PRIVATE pnlidar::opencv_imgproc pnlidar::opencv_imgcodecs)
+set_target_properties(pnlidar_classification_pr_plot PROPERTIES POSITION_INDEPENDENT_CODE ON
+                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+pnlidar_add_plugin(eval_classification SOURCES classification_stage.cpp
+                   LIBRARIES pnlidar_classification_score pnlidar_classification_pr_plot)
+
+if(PNLIDAR_BUILD_TESTS)
+  add_executable(classification_score_test tests/classification_score_test.cpp tests/precision_recall_test.cpp)
+  target_link_libraries(classification_score_test PRIVATE pnlidar_classification_score GTest::gtest_main)
+  gtest_discover_tests(classification_score_test DISCOVERY_TIMEOUT 60)
+
+  add_executable(classification_pr_plot_test tests/pr_plot_test.cpp)
+  target_link_libraries(classification_pr_plot_test PRIVATE pnlidar_classification_pr_plot
+                        pnlidar::opencv_imgcodecs GTest::gtest_main)
+  gtest_discover_tests(classification_pr_plot_test DISCOVERY_TIMEOUT 60)
+
+  pnlidar_add_plugin_test(classification_stage_test PLUGIN eval_classification
+                          SOURCES tests/classification_stage_test.cpp
+                          LIBRARIES pnlidar::opencv_imgcodecs)
+endif()

@@ -1,0 +1,23 @@
+# eval.tracking: CLEAR MOT scores of a tracker against the ground truth.
+add_library(pnlidar_tracking_score STATIC core/min_cost_assignment.cpp core/clear_mot.cpp)
+target_include_directories(pnlidar_tracking_score PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+set_target_properties(pnlidar_tracking_score PROPERTIES POSITION_INDEPENDENT_CODE ON
+                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+pnlidar_add_plugin(eval_tracking SOURCES tracking_stage.cpp LIBRARIES pnlidar_tracking_score)
+
+if(PNLIDAR_BUILD_TESTS)
+  add_executable(tracking_core_test tests/min_cost_assignment_test.cpp tests/clear_mot_test.cpp
+                                    tests/floor_frames_test.cpp)
+  target_link_libraries(tracking_core_test PRIVATE pnlidar_tracking_score GTest::gtest_main)
+  gtest_discover_tests(tracking_core_test DISCOVERY_TIMEOUT 60)
+
+  pnlidar_add_plugin_test(tracking_eval_test PLUGIN eval_tracking
+                          SOURCES tests/tracking_stage_test.cpp tests/simulated_tracking_test.cpp
+                          LIBRARIES pnlidar_tracking_score)
+  target_compile_definitions(tracking_eval_test PRIVATE
+    PNLIDAR_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/pipelines/scenarios")
+  # The simulated-robot test renders scans with sources.simulator (plugins/io, configured later).
+  cmake_language(DEFER DIRECTORY "${PROJECT_SOURCE_DIR}" CALL cmake_language EVAL CODE
+    "if(TARGET pnlidar_io_simulator)\n add_dependencies(tracking_eval_test pnlidar_io_simulator)\nendif()")
+endif()
