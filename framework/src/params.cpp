@@ -18,6 +18,7 @@ const char* to_string(ParamType t) {
     case ParamType::StringList: return "list of strings";
     case ParamType::DoubleList: return "list of doubles";
     case ParamType::IntList: return "list of ints";
+    case ParamType::IntTable: return "list of int lists";
   }
   return "?";
 }
@@ -43,7 +44,8 @@ std::string to_string(const ParamValue& v) {
             if (i) out += ", ";
             if constexpr (std::is_same_v<T, std::vector<std::string>>) out += x[i];
             else if constexpr (std::is_same_v<T, std::vector<double>>) out += number(x[i]);
-            else out += std::to_string(x[i]);
+            else if constexpr (std::is_same_v<T, std::vector<std::int64_t>>) out += std::to_string(x[i]);
+            else out += to_string(ParamValue(x[i]));
           }
           return out + "]";
         }
@@ -115,7 +117,11 @@ std::string ParamSpec::check(const ParamValue& v) const {
           for (const auto& e : x) {
             std::string r;
             if constexpr (std::is_same_v<T, std::vector<std::string>>) r = check_choice(*this, e);
-            else r = check_number(*this, double(e));
+            else if constexpr (std::is_same_v<T, std::vector<std::vector<std::int64_t>>>) {
+              // Range constraints apply to every number of every row.
+              for (std::int64_t n : e)
+                if (r = check_number(*this, double(n)); !r.empty()) break;
+            } else r = check_number(*this, double(e));
             if (!r.empty()) return "element " + to_string(ParamValue(e)) + " " + r;
           }
           return {};

@@ -128,6 +128,23 @@ std::string convert(const ConfigNode& n, const ParamSpec& spec, const fs::path& 
       else out = is;
       return {};
     }
+    case ParamType::IntTable: {
+      if (!n.is_sequence()) return "expected a list of lists, e.g. [[0, 10, 1], [50, 10, 2]]";
+      std::vector<std::vector<std::int64_t>> rows;
+      for (const auto& row : n.items) {
+        if (!row.is_sequence()) return "element " + shown(row) + ": expected a list of integers";
+        std::vector<std::int64_t> values;
+        for (const auto& item : row.items) {
+          ParamValue x;
+          if (auto e = scalar_as(item, ParamType::Int, x); !e.empty())
+            return "element " + shown(row) + ": " + shown(item) + ": " + e;
+          values.push_back(std::get<std::int64_t>(x));
+        }
+        rows.push_back(std::move(values));
+      }
+      out = std::move(rows);
+      return {};
+    }
   }
   return "unsupported type";
 }

@@ -95,6 +95,28 @@ TEST(PipelineValidation, ChecksParameterTypesRangesChoicesAndNames) {
   EXPECT_EQ(d.size(), 4u) << d.str();
 }
 
+TEST(PipelineValidation, ReadsListsOfIntegerListsAndChecksEveryNumber) {
+  const std::string stages = std::string(kHeader) + R"(stages:
+  - name: src
+    type: fixture.counter
+  - name: w
+    type: fixture.window
+    inputs: {in: src.out}
+    params: {low: 0, high: 1, spans: SPANS}
+)";
+  auto with = [&](const std::string& spans) {
+    std::string y = stages;
+    y.replace(y.find("SPANS"), 5, spans);
+    return problems(y);
+  };
+  EXPECT_TRUE(with("[[0, 600, 10], [7200, 50, 96]]").empty());
+  EXPECT_TRUE(with("[]").empty());
+  EXPECT_TRUE(has(with("[[0, 6], [1, -2]]"), "params.spans = [[0, 6], [1, -2]]; element [1, -2] must be >= 0"));
+  EXPECT_TRUE(has(with("[0, 6]"), "element 0: expected a list of integers"));
+  EXPECT_TRUE(has(with("[[0, x]]"), "element [0, x]: x: expected an integer"));
+  EXPECT_TRUE(has(with("7"), "expected a list of lists"));
+}
+
 TEST(PipelineValidation, ReportsMissingRequiredParametersAndCrossFieldRules) {
   Diagnostics d = problems(std::string(kHeader) + R"(stages:
   - name: src

@@ -13,12 +13,14 @@
 
 namespace pnlidar {
 
-enum class ParamType { Bool, Int, Double, String, Path, StringList, DoubleList, IntList };
+// IntTable: a list of integer lists, e.g. segments [[0, 600, 10], [7200, 50, 96]].
+enum class ParamType { Bool, Int, Double, String, Path, StringList, DoubleList, IntList, IntTable };
 
 PNLIDAR_API const char* to_string(ParamType t);
 
 using ParamValue = std::variant<bool, std::int64_t, double, std::string, std::vector<std::string>,
-                                std::vector<double>, std::vector<std::int64_t>>;
+                                std::vector<double>, std::vector<std::int64_t>,
+                                std::vector<std::vector<std::int64_t>>>;
 
 // "0.5", "[a, b]", "true": how a value is shown in docs and messages.
 PNLIDAR_API std::string to_string(const ParamValue& v);
@@ -33,6 +35,7 @@ constexpr ParamType param_type_of() {
   else if constexpr (std::is_same_v<T, std::vector<std::string>>) return ParamType::StringList;
   else if constexpr (std::is_same_v<T, std::vector<double>>) return ParamType::DoubleList;
   else if constexpr (std::is_same_v<T, std::vector<std::int64_t>>) return ParamType::IntList;
+  else if constexpr (std::is_same_v<T, std::vector<std::vector<std::int64_t>>>) return ParamType::IntTable;
   else static_assert(sizeof(T) == 0, "unsupported parameter type");
 }
 

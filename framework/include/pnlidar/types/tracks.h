@@ -33,7 +33,8 @@ struct TrackState {
 };
 
 // The tracker's output for one frame: the live tracks, and the full history of every track
-// that ended this frame (deleted, or the stream ended).
+// deleted this frame. (Tracks still alive when the stream ends are not emitted: stages have
+// no end-of-stream call; the tracker counts them in its metrics.)
 struct PNLIDAR_API TrackList : Payload {
   PNLIDAR_PAYLOAD("pnlidar.TrackList");
   nlohmann::json to_json() const override;

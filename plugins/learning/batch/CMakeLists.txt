@@ -1,0 +1,36 @@
+# learning.batch: gathers labelled samples, publishes a training set per round (Algorithm 1).
+
+# LIBSVM-format sample files with a JSON sidecar; the classifiers may read and write the same.
+add_library(pnlidar_sample_files STATIC core/src/sample_files.cpp)
+add_library(pnlidar::sample_files ALIAS pnlidar_sample_files)
+target_include_directories(pnlidar_sample_files PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core/include")
+target_compile_features(pnlidar_sample_files PUBLIC cxx_std_20)
+target_link_libraries(pnlidar_sample_files PRIVATE nlohmann_json::nlohmann_json)
+set_target_properties(pnlidar_sample_files PROPERTIES POSITION_INDEPENDENT_CODE ON
+                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+add_library(pnlidar_batch_learning_core STATIC core/round_schedule.cpp)
+target_include_directories(pnlidar_batch_learning_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_features(pnlidar_batch_learning_core PUBLIC cxx_std_20)
+set_target_properties(pnlidar_batch_learning_core PROPERTIES POSITION_INDEPENDENT_CODE ON
+                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+pnlidar_add_plugin(learning_batch SOURCES batch_stage.cpp
+                   LIBRARIES pnlidar_batch_learning_core pnlidar::sample_files)
+
+if(PNLIDAR_BUILD_TESTS)
+  add_executable(batch_learning_core_test tests/round_schedule_test.cpp tests/sample_files_test.cpp)
+  target_link_libraries(batch_learning_core_test PRIVATE pnlidar_batch_learning_core pnlidar::sample_files
+                        GTest::gtest_main)
+  gtest_discover_tests(batch_learning_core_test DISCOVERY_TIMEOUT 60)
+
+  # A test-only stage that puts the published training set on a stream, for the stage test to read;
+  # built next to the test, never installed.
+  set(_batch_fixture_dir "${CMAKE_CURRENT_BINARY_DIR}/fixture_plugins")
+  pnlidar_add_plugin(learning_batch_fixture SOURCES tests/fixture_stages.cpp
+                     OUTPUT_DIRECTORY "${_batch_fixture_dir}" NO_INSTALL)
+  pnlidar_add_plugin_test(batch_learning_stage_test PLUGIN learning_batch SOURCES tests/batch_stage_test.cpp
+                          LIBRARIES pnlidar::sample_files)
+  add_dependencies(batch_learning_stage_test pnlidar_learning_batch_fixture)
+  target_compile_definitions(batch_learning_stage_test PRIVATE PNLIDAR_BATCH_FIXTURE_DIR="${_batch_fixture_dir}")
+endif()

@@ -1,0 +1,86 @@
+// When rounds fall due and how large their balanced sets are.
+
+#include "core/round_schedule.h"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+namespace pnlidar::learning {
+namespace {
+
+void arrive(RoundSchedule& s, int positives, int negatives) {
+  for (int i = 0; i < positives; ++i) s.arrived(+1);
+  for (int i = 0; i < negatives; ++i) s.arrived(-1);
+}
+
+TEST(RoundSchedule, RoundZeroNeedsTheInitialQuotaOfBothClasses) {
+  RoundSchedule s;  // 5 / 5, then 100 / 100
+  arrive(s, 4, 50);
+  EXPECT_FALSE(s.next());
+  arrive(s, 1, 0);
+  auto r = s.next();
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->number, 0u);
+  EXPECT_EQ(r->per_class, 5u);  // 1:1: the 45 extra negatives wait
+  EXPECT_FALSE(s.next());       // at most one round per quota met
+}
+
+TEST(RoundSchedule, LaterRoundsNeedTheRoundQuotaOfNewSamplesAndTheSurplusCounts) {
+  RoundSchedule s;
+  arrive(s, 5, 30);
+  ASSERT_EQ(s.next()->per_class, 5u);
+  // 25 negatives wait from round 0: 75 more make the 100 new ones round 1 needs.
+  arrive(s, 100, 74);
+  EXPECT_FALSE(s.next());
+  arrive(s, 0, 1);
+  auto r = s.next();
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->number, 1u);
+  EXPECT_EQ(r->per_class, 105u);
+  EXPECT_EQ(s.used_per_class(), 105u);
+}
+
+TEST(RoundSchedule, FollowsThePapersScheduleAndStopsAfterMaxRounds) {
+  RoundSchedule s;                                    // 11 rounds: 5 + 10 x 100 = 1005 of each class in the last
+  std::vector<std::pair<int, std::uint64_t>> rounds;  // (step, per class)
+  for (int step = 1; step <= 1200; ++step) {
+    arrive(s, 1, 1);
+    if (auto r = s.next()) {
+      EXPECT_EQ(r->number, rounds.size());
+      rounds.emplace_back(step, r->per_class);
+    }
+  }
+  ASSERT_EQ(rounds.size(), 11u);
+  for (std::size_t r = 0; r < rounds.size(); ++r) {
+    EXPECT_EQ(rounds[r].first, int(5 + 100 * r));
+    EXPECT_EQ(rounds[r].second, 5 + 100 * r);
+  }
+  EXPECT_FALSE(s.collecting());
+  EXPECT_EQ(s.arrived_positives(), 1005u);  // nothing counted after the last round
+}
+
+TEST(RoundSchedule, OneRoundOnlyWhenMaxRoundsIsOne) {
+  RoundSchedule s({1000, 1000, 100, 100, 1});
+  arrive(s, 1200, 1000);
+  auto r = s.next();
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->per_class, 1000u);
+  EXPECT_FALSE(s.collecting());
+  arrive(s, 500, 500);
+  EXPECT_FALSE(s.next());
+}
+
+TEST(BalancedRows, TakesTheOldestOfEachClassInArrivalOrder) {
+  const std::vector<std::int8_t> labels = {1, -1, -1, 1, -1, 1, 1};
+  std::vector<std::uint32_t> rows{99};
+  balanced_rows(labels, 2, rows);
+  EXPECT_EQ(rows, (std::vector<std::uint32_t>{0, 1, 2, 3}));
+  balanced_rows(labels, 3, rows);
+  EXPECT_EQ(rows, (std::vector<std::uint32_t>{0, 1, 2, 3, 4, 5}));
+  balanced_rows(labels, 0, rows);
+  EXPECT_TRUE(rows.empty());
+}
+
+}  // namespace
+}  // namespace pnlidar::learning

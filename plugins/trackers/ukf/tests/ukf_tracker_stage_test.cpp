@@ -1,0 +1,212 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "pnlidar/testing/stage_harness.h"
+#include "pnlidar/types/clusters.h"
+#include "pnlidar/types/detections.h"
+#include "pnlidar/types/tracks.h"
+
+namespace pnlidar {
+namespace {
+
+using testing::StageHarness;
+
+// One frame's clusters: cluster k is `points` points all at centres[k] (sensor frame), so
+// its centroid is exactly that point.
+std::shared_ptr<ClusterList> clusters(std::uint64_t seq, double stamp, const Pose3& pose, bool has_pose,
+                                      const std::vector<std::array<float, 3>>& centres, std::uint32_t points = 5) {
+  auto cloud = std::make_shared<PointCloud>();
+  auto list = std::make_shared<ClusterList>();
+  list->header.sequence = seq;
+  list->header.stamp = stamp;
+  list->header.sensor_pose = pose;
+  list->header.has_pose = has_pose;
+  list->header.sensor = "vlp16";
+  cloud->header = list->header;
+  std::vector<std::vector<std::uint32_t>> members;
+  for (const auto& c : centres) {
+    std::vector<std::uint32_t> m;
+    for (std::uint32_t i = 0; i < points; ++i) {
+      m.push_back(std::uint32_t(cloud->points.size()));
+      cloud->points.push_back({c[0], c[1], c[2], 10, 0, 0, 0});
+    }
+    members.push_back(std::move(m));
+  }
+  list->cloud = cloud;
+  for (const auto& m : members) list->add(m);
+  return list;
+}
+
+std::shared_ptr<const TrackList> run_frame(StageHarness& h, std::shared_ptr<ClusterList> in) {
+  h.push("clusters", std::move(in));
+  h.run();
+  return h.output<TrackList>("tracks");
+}
+
+TEST(UkfTrackerStage, TracksInTheWorldFrameFromTheSensorPose) {
+  StageHarness h("type: trackers.ukf");
+  // A person standing at world (4, 7); the robot drives along +y with its sensor facing +y
+  // (yaw pi/2), so the person is seen at a different sensor-frame place every scan.
+  std::shared_ptr<const TrackList> out;
+  for (int k = 0; k < 8; ++k) {
+    const double sy = 0.2 * k;
+    const Pose3 pose{1.0, sy, 0.8, 0, 0, std::numbers::pi / 2};
+    // world = R(yaw) * local + t: local x = world y - sy, local y = -(world x - 1).
+    const float lx = float(7 - sy), ly = float(-(4 - 1.0));
+    out = run_frame(h, clusters(std::uint64_t(100 + k), 0.1 * k, pose, true, {{lx, ly, -0.3f}}));
+    ASSERT_TRUE(out);
+    EXPECT_EQ(out->header.sequence, std::uint64_t(100 + k));
+    EXPECT_EQ(out->tracks.size(), k >= 3 ? 1u : 0u) << "frame " << k;  // born at the 4th observation
+  }
+  const TrackState& t = out->tracks.at(0);
+  EXPECT_EQ(t.id, 1);
+  EXPECT_EQ(t.age, 4u);
+  EXPECT_EQ(t.hits, 8u);
+  EXPECT_EQ(t.misses, 0u);
+  // Not exact although the observations are: with a wide prior the unscented mean of the
+  // range is longer than the range of the mean, so the first updates pull a little towards
+  // the sensor (2 mm, 3 cm/s here), and the error decays.
+  EXPECT_NEAR(t.now.x, 4.0, 0.005);
+  EXPECT_NEAR(t.now.y, 7.0, 0.005);
+  EXPECT_NEAR(t.now.vx, 0.0, 0.05);
+  EXPECT_NEAR(t.now.vy, 0.0, 0.05);
+  EXPECT_EQ(t.now.sequence, 107u);
+  EXPECT_DOUBLE_EQ(t.now.stamp, 0.7);
+  EXPECT_EQ(t.now.cluster, 0);
+  EXPECT_GT(t.now.var_x, 0.0);
+}
+
+TEST(UkfTrackerStage, RollAndPitchTiltTheCentroidIntoTheWorld) {
+  StageHarness h("{type: trackers.ukf, params: {birth_hits: 1}}");
+  // Pitched 90 degrees down: the sensor's +x points at the floor (world -z), its +z forward
+  // (world +x). A centroid 2 m along the sensor's z is 2 m ahead in the world.
+  const Pose3 pitched{0, 0, 0, 0, std::numbers::pi / 2, 0};
+  auto out = run_frame(h, clusters(1, 0.0, pitched, true, {{0.5f, 0.0f, 2.0f}}));
+  ASSERT_EQ(out->tracks.size(), 1u);
+  EXPECT_NEAR(out->tracks[0].now.x, 2.0, 1e-6);
+  EXPECT_NEAR(out->tracks[0].now.y, 0.0, 1e-6);
+  // Rolled 90 degrees: the sensor's +z points to world -y... (roll about x: z -> -y).
+  StageHarness r("{type: trackers.ukf, params: {birth_hits: 1}}");
+  const Pose3 rolled{0, 0, 0, std::numbers::pi / 2, 0, 0};
+  out = run_frame(r, clusters(1, 0.0, rolled, true, {{3.0f, 0.0f, 1.0f}}));
+  ASSERT_EQ(out->tracks.size(), 1u);
+  EXPECT_NEAR(out->tracks[0].now.x, 3.0, 1e-6);
+  EXPECT_NEAR(out->tracks[0].now.y, -1.0, 1e-6);
+}
+
+TEST(UkfTrackerStage, WithoutAPoseTheSensorIsTheWorldOrigin) {
+  StageHarness h("{type: trackers.ukf, params: {birth_hits: 1}}");
+  const Pose3 ignored{50, 50, 0, 0, 0, 1.0};  // has_pose = false: not used
+  auto out = run_frame(h, clusters(1, 0.0, ignored, false, {{3.0f, -2.0f, 0.0f}}));
+  ASSERT_EQ(out->tracks.size(), 1u);
+  EXPECT_NEAR(out->tracks[0].now.x, 3.0, 1e-6);
+  EXPECT_NEAR(out->tracks[0].now.y, -2.0, 1e-6);
+}
+
+TEST(UkfTrackerStage, SmallClustersAreNotObserved) {
+  StageHarness h("{type: trackers.ukf, params: {birth_hits: 1, min_points: 4}}");
+  auto out = run_frame(h, clusters(1, 0.0, {}, true, {{3, 0, 0}}, 3));
+  EXPECT_TRUE(out->tracks.empty());
+  out = run_frame(h, clusters(2, 0.1, {}, true, {{3, 0, 0}, {6, 2, 0}}, 4));
+  EXPECT_EQ(out->tracks.size(), 2u);
+}
+
+TEST(UkfTrackerStage, EndedTracksCarryTheirHistoryAndMetricsCount) {
+  StageHarness h("{type: trackers.ukf, params: {filter: kalman, observation: cartesian, max_misses: 2}}");
+  std::shared_ptr<const TrackList> out;
+  for (int k = 0; k < 6; ++k) out = run_frame(h, clusters(std::uint64_t(k), 0.1 * k, {}, true, {{5, 1, 0}}));
+  ASSERT_EQ(out->tracks.size(), 1u);
+  out = run_frame(h, clusters(6, 0.6, {}, true, {}));
+  EXPECT_TRUE(out->ended.empty());
+  out = run_frame(h, clusters(7, 0.7, {}, true, {}));
+  ASSERT_EQ(out->ended.size(), 1u);
+  EXPECT_TRUE(out->tracks.empty());
+  const TrackHistory& hist = out->ended[0];
+  EXPECT_EQ(hist.id, 1);
+  ASSERT_EQ(hist.points.size(), 5u);  // frames 3 to 7
+  EXPECT_EQ(hist.points.front().sequence, 3u);
+  EXPECT_EQ(hist.points.back().sequence, 7u);
+  EXPECT_EQ(hist.points[2].cluster, 0);
+  EXPECT_EQ(hist.points[3].cluster, -1);
+  // A duplicate stamp is rejected: the track list is emitted, unchanged.
+  run_frame(h, clusters(8, 0.8, {}, true, {{5, 1, 0}}));
+  run_frame(h, clusters(9, 0.8, {}, true, {{5, 1, 0}}));
+  const nlohmann::json m = h.metrics()["stage"];
+  EXPECT_EQ(m["kind"], "tracker");
+  EXPECT_EQ(m["frames"], 9);
+  EXPECT_EQ(m["rejected_frames"], 1);
+  EXPECT_EQ(m["rejected_observations"], 1);
+  EXPECT_EQ(m["tracks_born"], 1);
+  EXPECT_EQ(m["tracks_ended"], 1);
+  EXPECT_EQ(m["ended_by_misses"], 1);
+  EXPECT_EQ(m["max_live"], 1);
+  EXPECT_EQ(m["live_at_end"], 0);
+  EXPECT_NEAR(m["mean_live"].get<double>(), 4.0 / 9.0, 1e-12);  // live after frames 3, 4, 5, 6
+  EXPECT_EQ(m["observations"], 7);
+}
+
+TEST(UkfTrackerStage, ObserveHumanUsesOnlyClustersTheDetectionsFlag) {
+  StageHarness h("{type: trackers.ukf, params: {birth_hits: 1, observe: human}}");
+  auto list = clusters(1, 0.0, {}, true, {{3, 0, 0}, {6, 2, 0}});
+  auto det = std::make_shared<Detections>();
+  det->clusters = list;
+  det->probability = {0.2f, 0.9f};
+  det->human = {0, 1};
+  det->model_round = 0;
+  h.push("clusters", list);
+  h.push("detections", det);
+  h.run();
+  auto out = h.output<TrackList>("tracks");
+  ASSERT_EQ(out->tracks.size(), 1u);
+  EXPECT_NEAR(out->tracks[0].now.x, 6.0, 1e-6);
+  EXPECT_EQ(out->tracks[0].now.cluster, 1);
+  // Without detections (or with detections of another list) there is no knowing which to observe.
+  h.push("clusters", clusters(2, 0.1, {}, true, {{3, 0, 0}}));
+  EXPECT_THROW(h.run(), std::exception);
+  h.push("clusters", clusters(3, 0.2, {}, true, {{3, 0, 0}}));
+  h.push("detections", det);  // judges two clusters, the list has one
+  EXPECT_THROW(h.run(), std::exception);
+}
+
+TEST(UkfTrackerStage, BadListsAreErrorsAndBadCentroidsAreSkipped) {
+  StageHarness h("{type: trackers.ukf, params: {birth_hits: 1}}");
+  auto bad = clusters(1, 0.0, {}, true, {{3, 0, 0}});
+  bad->offsets.back() += 5;
+  h.push("clusters", bad);
+  EXPECT_THROW(h.run(), std::exception);
+  auto nan = clusters(2, 0.1, {}, true, {{3, 0, 0}, {5, 5, 0}});
+  nan->centroids[0][0] = std::nanf("");
+  auto out = run_frame(h, nan);
+  ASSERT_EQ(out->tracks.size(), 1u);
+  EXPECT_NEAR(out->tracks[0].now.x, 5.0, 1e-6);
+  EXPECT_EQ(h.metrics()["stage"]["rejected_observations"], 1);
+}
+
+TEST(UkfTrackerStage, ResetForgetsTracks) {
+  StageHarness h("{type: trackers.ukf, params: {birth_hits: 1}}");
+  run_frame(h, clusters(1, 5.0, {}, true, {{3, 0, 0}}));
+  h.reset();
+  auto out = run_frame(h, clusters(1, 0.0, {}, true, {{3, 0, 0}}));  // earlier stamp: fine after reset
+  ASSERT_EQ(out->tracks.size(), 1u);
+  EXPECT_EQ(out->tracks[0].id, 1);
+}
+
+TEST(UkfTrackerStage, CrossParameterRulesFailValidation) {
+  EXPECT_TRUE(StageHarness::validate("type: trackers.ukf").empty());
+  EXPECT_TRUE(StageHarness::validate("{type: trackers.ukf, params: {filter: kalman, observation: cartesian}}").empty());
+  const Diagnostics kalman_polar = StageHarness::validate("{type: trackers.ukf, params: {filter: kalman}}");
+  ASSERT_EQ(kalman_polar.size(), 1u);
+  EXPECT_NE(kalman_polar.str().find("cartesian"), std::string::npos) << kalman_polar.str();
+  const Diagnostics variance = StageHarness::validate("{type: trackers.ukf, params: {max_position_variance: 0.4}}");
+  ASSERT_EQ(variance.size(), 1u);
+  EXPECT_NE(variance.str().find("max_position_variance"), std::string::npos) << variance.str();
+  EXPECT_FALSE(StageHarness::validate("{type: trackers.ukf, params: {sigma_points: [1, 2, -4]}}").empty());
+  EXPECT_FALSE(StageHarness::validate("{type: trackers.ukf, params: {gate_probability: 1.0}}").empty());
+  EXPECT_FALSE(StageHarness::validate("{type: trackers.ukf, params: {association: hungarain}}").empty());
+}
+
+}  // namespace
+}  // namespace pnlidar

@@ -1,0 +1,256 @@
+// trackers.ukf: people on the floor plane, tracked from cluster centroids in the world frame
+// (paper Sec. 4.2): constant-velocity UKF or Kalman filter, GNN association.
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <memory>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "multi_target_tracker.h"
+#include "pnlidar/plugin.h"
+#include "pnlidar/types/clusters.h"
+#include "pnlidar/types/detections.h"
+#include "pnlidar/types/tracks.h"
+
+namespace pnlidar::plugins {
+
+namespace {
+
+namespace trk = pnlidar::tracking;
+
+std::array<double, 2> pair_of(const Params& p, const char* name) {
+  const auto v = p.get<std::vector<double>>(name);
+  return {v.at(0), v.at(1)};
+}
+
+trk::TrackerConfig config_from(const Params& p) {
+  trk::TrackerConfig c;
+  c.filter = p.get<std::string>("filter") == "kalman" ? trk::FilterKind::Kalman : trk::FilterKind::Ukf;
+  c.association = p.get<std::string>("association") == "greedy" ? trk::AssociationKind::Greedy
+                                                                 : trk::AssociationKind::Hungarian;
+  if (p.get<std::string>("observation") == "cartesian") {
+    const auto [sx, sy] = pair_of(p, "cartesian_noise");
+    c.observation = trk::ObservationModel::cartesian(sx, sy);
+  } else {
+    const auto [sb, sr] = pair_of(p, "polar_noise");
+    c.observation = trk::ObservationModel::polar(sb, sr);
+  }
+  const auto [qx, qy] = pair_of(p, "process_noise");
+  c.process = {qx, qy};
+  const auto sigma = p.get<std::vector<double>>("sigma_points");
+  c.sigma = {sigma.at(0), sigma.at(1), sigma.at(2)};
+  c.gate_probability = p.get<double>("gate_probability");
+  c.correlation_log = p.get<bool>("correlation_log");
+  c.birth_hits = p.get<int>("birth_hits");
+  c.birth_max_gap = p.get<int>("birth_max_gap");
+  c.max_misses = p.get<int>("max_misses");
+  c.max_position_variance = p.get<double>("max_position_variance");
+  c.history_length = std::size_t(p.get<std::int64_t>("history_length"));
+  return c;
+}
+
+TrackPoint to_point(const trk::TrackSample& s) {
+  return {s.sequence, s.stamp, s.x, s.y, s.vx, s.vy, s.var_x, s.var_y, s.cov_xy, s.cluster};
+}
+
+// The rows of R = Rz(yaw) Ry(pitch) Rx(roll) that give world x and y, and the translation.
+struct PlaneTransform {
+  double r[2][3];
+  double tx, ty;
+  explicit PlaneTransform(const Pose3& p) : tx(p.x), ty(p.y) {
+    const double cr = std::cos(p.roll), sr = std::sin(p.roll);
+    const double cp = std::cos(p.pitch), sp = std::sin(p.pitch);
+    const double cy = std::cos(p.yaw), sy = std::sin(p.yaw);
+    r[0][0] = cy * cp, r[0][1] = cy * sp * sr - sy * cr, r[0][2] = cy * sp * cr + sy * sr;
+    r[1][0] = sy * cp, r[1][1] = sy * sp * sr + cy * cr, r[1][2] = sy * sp * cr - cy * sr;
+  }
+  void apply(const std::array<float, 3>& c, double& x, double& y) const {
+    x = tx + r[0][0] * c[0] + r[0][1] * c[1] + r[0][2] * c[2];
+    y = ty + r[1][0] * c[0] + r[1][1] * c[1] + r[1][2] * c[2];
+  }
+};
+
+}  // namespace
+
+class UkfTrackerStage : public Stage {
+ public:
+  static void declare(Contract& c) {
+    c.doc("Multi-target tracker of cluster centroids on the floor: constant-velocity UKF (or Kalman), "
+          "GNN association (Hungarian or greedy), chi-square gating (paper Sec. 4.2)")
+        .category(Category::Tracker);
+    c.input<ClusterList>("clusters", "clusters whose centroids are observed; header.sensor_pose places them in the world");
+    c.input<Detections>("detections", "the classifier's verdicts on the same clusters; read only with observe: human")
+        .optional_port();
+    c.output<TrackList>("tracks", "live tracks, and the histories of the tracks deleted this frame");
+    c.param("filter", "ukf").choices({"ukf", "kalman"})
+        .doc("ukf: unscented Kalman filter (any observation model); kalman: linear filter, cartesian observations only");
+    c.param("observation", "polar").choices({"polar", "cartesian"})
+        .doc("polar: bearing and range from the sensor's world pose (eq. 6); cartesian: world x, y");
+    c.param("process_noise", std::vector<double>{1.4, 1.4}).length(2, 2).at_least(0).unit("m/s^2")
+        .doc("[sigma_x, sigma_y]: white-acceleration standard deviations of the constant-velocity model (eq. 7)");
+    c.param("polar_noise", std::vector<double>{0.01, 0.1}).length(2, 2).above(0).unit("rad, m")
+        .doc("[sigma_bearing, sigma_range] of a centroid, polar model");
+    c.param("cartesian_noise", std::vector<double>{0.1, 0.1}).length(2, 2).above(0).unit("m")
+        .doc("[sigma_x, sigma_y] of a centroid, cartesian model");
+    c.param("association", "hungarian").choices({"hungarian", "greedy"})
+        .doc("hungarian: optimal global nearest neighbour; greedy: repeatedly the smallest cost (the authors' NN)");
+    c.param<double>("gate_probability", 0.99).above(0).below(1)
+        .doc("chi-square gate: a pair is allowed when d^2 <= -2 ln(1 - p) (2 dof; 0.99 -> 9.21)");
+    c.param<bool>("correlation_log", true)
+        .doc("association cost d^2 + ln|S| (the authors' correlation log) instead of d^2");
+    c.param<std::int64_t>("birth_hits", 4).range(1, 1000)
+        .doc("consistent observations that make a track (the authors' seq_size)");
+    c.param<std::int64_t>("birth_max_gap", 3).range(1, 1000).unit("frames")
+        .doc("most frames between successive observations of a candidate (3 = the authors' seq_time 0.3 s at 10 Hz)");
+    c.param<std::int64_t>("max_misses", 20).range(0, 1000000).unit("frames")
+        .doc("a track is deleted after this many consecutive frames without an observation; 0: never by misses");
+    c.param<double>("max_position_variance", 1.0).above(0).unit("m^2")
+        .doc("a track is deleted when var_x + var_y exceeds this (the authors' std_limit^2)");
+    c.param<std::int64_t>("history_length", 600).range(1, 10000000).unit("frames")
+        .doc("samples kept per track (the oldest go first); ended tracks carry these");
+    c.param<std::int64_t>("min_points", 1).at_least(1).doc("clusters with fewer points are not observed");
+    c.param("observe", "all").choices({"all", "human"})
+        .doc("all: every cluster (the paper: the tracker is independent of the classifier); human: only clusters "
+             "the detections input flags human");
+    c.param("sigma_points", std::vector<double>{1.0, 2.0, 0.0}).length(3, 3)
+        .doc("[alpha, beta, kappa] of the scaled unscented transform (n = 4)");
+  }
+
+  static void validate(const Params& p, std::vector<ParamIssue>& issues) {
+    for (const auto& problem : config_from(p).problems()) issues.push_back({problem.field, problem.message});
+  }
+
+  void open(StageContext& ctx, const Params& p) override {
+    log_ = &ctx.log();
+    try {
+      tracker_ = std::make_unique<trk::MultiTargetTracker>(config_from(p));
+    } catch (const std::invalid_argument& e) {
+      throw ParamError("filter", e.what());
+    }
+    min_points_ = std::size_t(p.get<std::int64_t>("min_points"));
+    observe_human_ = p.get<std::string>("observe") == "human";
+  }
+
+  void process(FrameContext& f) override {
+    const ClusterList& in = f.in<ClusterList>("clusters");
+    const std::uint64_t seq = in.header.sequence;
+    if (in.offsets.empty() || in.offsets.front() != 0 || in.offsets.back() != in.indices.size() ||
+        !std::is_sorted(in.offsets.begin(), in.offsets.end()))
+      throw std::runtime_error(fmt::format("frame {}: the cluster list is malformed (its offsets do not delimit its indices)", seq));
+    const bool has_centroids = in.centroids.size() == in.size();
+    if (!has_centroids && in.size() > 0 && !in.cloud)
+      throw std::runtime_error(fmt::format("frame {}: the cluster list has no centroids and no cloud to compute them from", seq));
+    std::shared_ptr<const Detections> detections;
+    if (observe_human_) {
+      detections = f.in_ptr<Detections>("detections");
+      if (!detections)
+        throw std::runtime_error(fmt::format("frame {}: observe: human needs the detections input, and none arrived", seq));
+      if (detections->human.size() != in.size())
+        throw std::runtime_error(fmt::format("frame {}: the detections judge {} clusters but the cluster list has {}", seq,
+                                             detections->human.size(), in.size()));
+    }
+
+    const Pose3 pose = in.header.has_pose ? in.header.sensor_pose : Pose3{};
+    const PlaneTransform to_world(pose);
+    observations_.clear();
+    for (std::size_t k = 0; k < in.size(); ++k) {
+      const auto members = in.points_of(k);
+      if (members.size() < min_points_) continue;
+      if (detections && !detections->human[k]) continue;
+      const std::array<float, 3> c = has_centroids ? in.centroids[k] : centroid_of(*in.cloud, members, seq, k);
+      trk::Observation o;
+      o.cluster = std::int32_t(k);
+      to_world.apply(c, o.x, o.y);
+      observations_.push_back(o);
+    }
+
+    const trk::StepResult& r =
+        tracker_->step({seq, in.header.stamp, {pose.x, pose.y, pose.yaw}, observations_});
+    if (r.verdict != trk::FrameVerdict::Accepted)
+      warn("frame {} (stamp {:.6f}): {}; its {} observations are ignored", seq, in.header.stamp,
+           trk::to_string(r.verdict), r.rejected_observations);
+    else if (r.rejected_observations > 0)
+      warn("frame {}: {} cluster centroids are not finite and are ignored", seq, r.rejected_observations);
+
+    auto& out = f.emplace<TrackList>("tracks");
+    out.header = in.header;
+    out.tracks.reserve(tracker_->tracks().size());
+    for (const trk::Track& t : tracker_->tracks())
+      out.tracks.push_back({t.id, to_point(t.history.back()), t.age, t.misses, t.hits});
+    out.ended.reserve(r.ended.size());
+    for (const trk::Track& t : r.ended) {
+      TrackHistory& h = out.ended.emplace_back();
+      h.id = t.id;
+      h.points.reserve(t.history.size());
+      for (std::size_t i = 0; i < t.history.size(); ++i) h.points.push_back(to_point(t.history[i]));
+    }
+  }
+
+  void reset() override {
+    if (tracker_) tracker_->reset();
+  }
+
+  nlohmann::json metrics() const override {
+    if (!tracker_) return nullptr;
+    const trk::TrackerCounters& c = tracker_->counters();
+    return {{"kind", "tracker"},
+            {"frames", c.frames},
+            {"tracks_born", c.tracks_born},
+            {"tracks_ended", c.tracks_ended},
+            {"ended_by_variance", c.ended_by_variance},
+            {"ended_by_misses", c.ended_by_misses},
+            {"live_at_end", tracker_->tracks().size()},
+            {"max_live", c.max_live},
+            {"mean_live", c.frames ? double(c.live_sum) / double(c.frames) : 0.0},
+            {"observations", c.observations},
+            {"matched_observations", c.matched},
+            {"rejected_observations", c.rejected_observations},
+            {"rejected_frames", c.rejected_frames},
+            {"covariance_repairs", c.covariance_repairs}};
+  }
+
+ private:
+  static std::array<float, 3> centroid_of(const PointCloud& cloud, std::span<const std::uint32_t> members,
+                                          std::uint64_t seq, std::size_t k) {
+    double sum[3] = {0, 0, 0};
+    for (std::uint32_t i : members) {
+      if (i >= cloud.points.size())
+        throw std::runtime_error(fmt::format("frame {}: cluster {} indexes point {} of a {}-point cloud", seq, k, i,
+                                             cloud.points.size()));
+      const Point& q = cloud.points[i];
+      sum[0] += q.x, sum[1] += q.y, sum[2] += q.z;
+    }
+    const double n = members.empty() ? 1.0 : double(members.size());
+    return {float(sum[0] / n), float(sum[1] / n), float(sum[2] / n)};
+  }
+
+  // Rejections can repeat every frame (a clock that went back stays behind for a while):
+  // the first few are told, then one in a hundred.
+  template <class... A>
+  void warn(fmt::format_string<A...> text, A&&... a) {
+    ++warnings_;
+    if (warnings_ <= 10 || warnings_ % 100 == 0) {
+      log_->warn(text, std::forward<A>(a)...);
+      if (warnings_ == 10) log_->warn("further warnings of this kind: one in a hundred");
+    }
+  }
+
+  std::unique_ptr<trk::MultiTargetTracker> tracker_;
+  const Logger* log_ = nullptr;
+  std::size_t min_points_ = 1;
+  bool observe_human_ = false;
+  std::uint64_t warnings_ = 0;
+  std::vector<trk::Observation> observations_;
+};
+
+}  // namespace pnlidar::plugins
+
+PNLIDAR_PLUGIN(trackers_ukf, "Multi-target UKF tracker with global nearest neighbour association (Yan et al. 2020, Sec. 4.2)") {
+  registrar.add<pnlidar::plugins::UkfTrackerStage>("trackers.ukf");
+}
