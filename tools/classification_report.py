@@ -77,12 +77,12 @@ def band_names(rs):
 def table(paths, markdown=False):
     rs = rows(paths)
     bands = band_names(rs)
-    head = ["run", "classifier", "features", "AP", "F1", "precision", "recall", "tp", "fp", "fn"] + \
+    head = ["run", "evaluator", "classifier", "features", "AP", "F1", "precision", "recall", "tp", "fp", "fn"] + \
         [f"AP {b} m" for b in bands]
     lines = []
     for r in rs:
         m = r["m"]
-        cells = [r["run"], r["classifier"], r["features"], fmt(m.get("ap")), fmt(m.get("f1")),
+        cells = [r["run"], r["stage"], r["classifier"], r["features"], fmt(m.get("ap")), fmt(m.get("f1")),
                  fmt(m.get("precision")), fmt(m.get("recall")), str(m.get("tp")), str(m.get("fp")),
                  str(m.get("fn"))]
         cells += [fmt(m.get("bands", {}).get(b, {}).get("ap")) for b in bands]
@@ -108,7 +108,7 @@ def read_curve(path):
     return recall, precision
 
 
-def pr_plot(paths, png, title):
+def pr_plot(paths, png, title, evaluator):
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -117,6 +117,8 @@ def pr_plot(paths, png, title):
         sys.exit("matplotlib is missing: apt-get install python3-matplotlib")
     fig, ax = plt.subplots(figsize=(6, 5))
     for r in rows(paths):
+        if evaluator and r["stage"] != evaluator:
+            continue
         csv_path = os.path.join(r["dir"], f"{r['stage']}_pr.csv")
         if not os.path.exists(csv_path):
             sys.exit(f"{csv_path}: missing (was the run made with --output?)")
@@ -144,9 +146,11 @@ def main():
     p.add_argument("runs", nargs="+")
     p.add_argument("--png", required=True)
     p.add_argument("--title", default="Precision-recall, held-out scans")
+    p.add_argument("--evaluator", default="classification",
+                   help="the eval.classification stage to plot (default: classification; '' for all)")
     a = ap.parse_args()
     if a.command == "pr":
-        pr_plot(a.runs, a.png, a.title)
+        pr_plot(a.runs, a.png, a.title, a.evaluator)
     else:
         table(a.runs, markdown=a.command == "markdown")
 

@@ -69,6 +69,9 @@ class ClassificationEvaluator : public Stage {
         .doc("truth humans with a higher visibility code (2 = not seen) are ignored");
     c.param<std::vector<double>>("range", {0.0, 0.0}).length(2, 2).at_least(0).unit("m")
         .doc("[min, max] horizontal range of the truth humans scored, others ignored; max 0 = no limit");
+    c.param("unclustered", "missed").choices({"missed", "ignored"})
+        .doc("a truth human no cluster overlaps above min_iou: a false negative (missed), or not scored (ignored: "
+             "the test set is the labelled clusters, as in the paper)");
     c.param<std::vector<double>>("band_edges", {10.0, 20.0}).above(0).unit("m")
         .doc("increasing range band edges; [10, 20] gives bands 0-10, 10-20, 20+");
     c.param<std::vector<std::int64_t>>("sequence_range", {0, -1}).length(2, 2).at_least(-1)
@@ -108,7 +111,8 @@ class ClassificationEvaluator : public Stage {
     first_sequence_ = seq[0], last_sequence_ = seq[1];
     require_model_ = p.get<bool>("require_model");
     plot_ = p.get<bool>("plot");
-    score_ = eval::ClassificationScore({p.get<double>("min_iou"), p.get<std::vector<double>>("band_edges")});
+    score_ = eval::ClassificationScore({p.get<double>("min_iou"), p.get<std::vector<double>>("band_edges"),
+                                        p.get<std::string>("unclustered") == "missed"});
   }
 
   void process(FrameContext& f) override {

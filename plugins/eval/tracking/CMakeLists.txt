@@ -1,14 +1,16 @@
 # eval.tracking: CLEAR MOT scores of a tracker against the ground truth.
-add_library(pnlidar_tracking_score STATIC core/min_cost_assignment.cpp core/clear_mot.cpp)
+# The Hungarian matching is pnlidar::assignment (plugins/trackers/common, configured later:
+# CMake resolves the target when it generates).
+add_library(pnlidar_tracking_score STATIC core/clear_mot.cpp)
 target_include_directories(pnlidar_tracking_score PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(pnlidar_tracking_score PUBLIC pnlidar::assignment)
 set_target_properties(pnlidar_tracking_score PROPERTIES POSITION_INDEPENDENT_CODE ON
                       CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 pnlidar_add_plugin(eval_tracking SOURCES tracking_stage.cpp LIBRARIES pnlidar_tracking_score)
 
 if(PNLIDAR_BUILD_TESTS)
-  add_executable(tracking_core_test tests/min_cost_assignment_test.cpp tests/clear_mot_test.cpp
-                                    tests/floor_frames_test.cpp)
+  add_executable(tracking_core_test tests/clear_mot_test.cpp tests/floor_frames_test.cpp)
   target_link_libraries(tracking_core_test PRIVATE pnlidar_tracking_score GTest::gtest_main)
   gtest_discover_tests(tracking_core_test DISCOVERY_TIMEOUT 60)
 

@@ -1,6 +1,7 @@
 # learning.batch: gathers labelled samples, publishes a training set per round (Algorithm 1).
 
-# LIBSVM-format sample files with a JSON sidecar; the classifiers may read and write the same.
+# LIBSVM-format sample files with a JSON sidecar: the one implementation, which
+# plugins/classifiers/common links too (training_samples, its test helper).
 add_library(pnlidar_sample_files STATIC core/src/sample_files.cpp)
 add_library(pnlidar::sample_files ALIAS pnlidar_sample_files)
 target_include_directories(pnlidar_sample_files PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core/include")

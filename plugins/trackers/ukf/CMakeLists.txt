@@ -1,14 +1,14 @@
 # trackers.ukf: multi-target UKF / Kalman tracker with global nearest neighbour association
 # (paper Sec. 4.2). The core is plain C++ and Eigen, tested alone; the benchmarks in
-# bench/trackers link it through pnlidar::ukf_tracker_core.
+# bench/trackers link it through pnlidar::ukf_tracker_core. The Hungarian and greedy solvers
+# are pnlidar::assignment (plugins/trackers/common), shared with eval.tracking.
 add_library(pnlidar_ukf_tracker_core STATIC
-  core/assignment.cpp
   core/estimators.cpp
   core/multi_target_tracker.cpp
   core/track_birth.cpp)
 add_library(pnlidar::ukf_tracker_core ALIAS pnlidar_ukf_tracker_core)
 target_include_directories(pnlidar_ukf_tracker_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core")
-target_link_libraries(pnlidar_ukf_tracker_core PUBLIC Eigen3::Eigen)
+target_link_libraries(pnlidar_ukf_tracker_core PUBLIC pnlidar::assignment Eigen3::Eigen)
 target_compile_features(pnlidar_ukf_tracker_core PUBLIC cxx_std_20)
 target_compile_options(pnlidar_ukf_tracker_core PRIVATE -Wall -Wextra)
 set_target_properties(pnlidar_ukf_tracker_core PROPERTIES
@@ -20,12 +20,11 @@ pnlidar_add_plugin(trackers_ukf SOURCES ukf_tracker_stage.cpp LIBRARIES pnlidar:
 
 if(PNLIDAR_BUILD_TESTS)
   add_executable(ukf_tracker_core_test
-    tests/assignment_test.cpp
     tests/filter_test.cpp
     tests/tracker_test.cpp
     tests/tracker_garbage_test.cpp)
   target_link_libraries(ukf_tracker_core_test PRIVATE pnlidar::ukf_tracker_core GTest::gtest_main)
-  # The suites (Hungarian, Birth, Gating, ...) are named for what they test; the prefix keeps
+  # The suites (Birth, Gating, Association, ...) are named for what they test; the prefix keeps
   # their ctest names apart from other plugins'.
   gtest_discover_tests(ukf_tracker_core_test TEST_PREFIX "ukf_tracker." DISCOVERY_TIMEOUT 60)
 

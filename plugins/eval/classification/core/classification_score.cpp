@@ -74,10 +74,11 @@ std::span<const CandidateResult> ClassificationScore::add_frame(std::span<const 
       continue;
     }
     DecisionCounts& band = bands_[band_of(truths[t].range_m)];
-    ++total_.humans, ++band.humans;
     bool reached = false;
     for (std::size_t c = 0; c < candidates.size() && !reached; ++c) reached = iou_[c * nt + t] > rules_.min_iou;
     if (!reached) ++total_.fn_unclustered, ++band.fn_unclustered;
+    // An unreached human can match no candidate, so leaving it out changes only the counts.
+    if (reached || rules_.unclustered_missed) ++total_.humans, ++band.humans;
   }
 
   results_.assign(candidates.size(), CandidateResult{});

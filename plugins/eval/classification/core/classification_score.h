@@ -57,13 +57,18 @@ struct CandidateResult {
 struct MatchRules {
   double min_iou = 0.5;                      // a match needs IoU strictly above this
   std::vector<double> band_edges{10.0, 20.0};  // metres, increasing: "0-10", "10-20", "20+"
+  // A human no candidate overlaps above min_iou: a false negative (true), or left out of the
+  // scored humans (false), as in a test set of labelled clusters like the paper's.
+  bool unclustered_missed = true;
 };
 
 // Counts at the classifier's decision threshold.
 struct DecisionCounts {
   std::uint64_t humans = 0;          // scored (not ignored) truth humans
   std::uint64_t tp = 0, fp = 0;
-  std::uint64_t fn_unclustered = 0;  // humans no candidate overlapped above min_iou at all
+  // Humans no candidate overlapped above min_iou at all: among the false negatives, or, when
+  // MatchRules::unclustered_missed is false, not scored and not in `humans`.
+  std::uint64_t fn_unclustered = 0;
   std::uint64_t fn() const { return humans - tp; }
   // NaN when undefined (no positive decisions / no humans / nothing at all).
   double precision() const;

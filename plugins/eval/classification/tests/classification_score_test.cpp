@@ -122,6 +122,25 @@ TEST(ClassificationScore, OverlapAtOrBelowMinIouIsNoMatch) {
   EXPECT_EQ(loose.add_frame(cands, truths)[0].ranked, Verdict::TruePositive);
 }
 
+TEST(ClassificationScore, UnclusteredHumansCanBeLeftOutOfTheScoredSet) {
+  // One person a cluster matches, one nobody reached.
+  std::vector<TruthBox> truths = {human(4, 0), human(9, 3)};
+  std::vector<Candidate> cands = {candidate(person_box(4, 0), 0.9f, true)};
+  ClassificationScore missed;
+  missed.add_frame(cands, truths);
+  EXPECT_EQ(missed.counts().humans, 2u);
+  EXPECT_EQ(missed.counts().fn(), 1u);
+  EXPECT_DOUBLE_EQ(missed.curve().ap, 0.5);
+
+  ClassificationScore ignored({0.5, {10, 20}, /*unclustered_missed=*/false});
+  ignored.add_frame(cands, truths);
+  EXPECT_EQ(ignored.counts().humans, 1u);
+  EXPECT_EQ(ignored.counts().fn(), 0u);
+  EXPECT_EQ(ignored.counts().fn_unclustered, 1u);
+  EXPECT_DOUBLE_EQ(ignored.curve().ap, 1.0);
+  EXPECT_DOUBLE_EQ(ignored.counts().recall(), 1.0);
+}
+
 TEST(ClassificationScore, CandidatesOnIgnoredObjectsCountAsNothing) {
   ClassificationScore s;
   // A group (ignored), a person outside the scored limits (ignored) and a scored person

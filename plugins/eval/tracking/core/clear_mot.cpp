@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -72,22 +73,18 @@ void ClearMot::match_optimally(std::span<const TruthObject> objects, std::span<c
   for (std::size_t h = 0; h < hypotheses.size(); ++h)
     if (!hypothesis_taken_[h]) free_cols_.push_back(h);
   if (rows.empty() || free_cols_.empty()) return;
-  // A pair beyond the threshold costs more than any number of pairs within it can save, so
-  // the optimum has the most pairs within the threshold, then the least distance.
+  // A pair beyond the threshold is forbidden (+inf). The solver then gives the most pairs
+  // within the threshold, and among those the least total distance: CLEAR MOT's rule.
   const double T = rules_.max_distance;
-  const double beyond = double(std::min(rows.size(), free_cols_.size()) + 1) * T + 1.0;
   cost_.resize(rows.size() * free_cols_.size());
   for (std::size_t r = 0; r < rows.size(); ++r)
     for (std::size_t c = 0; c < free_cols_.size(); ++c) {
       const double d = distance(objects[rows[r]], hypotheses[free_cols_[c]]);
-      cost_[r * free_cols_.size() + c] = d <= T ? d : beyond;
+      cost_[r * free_cols_.size() + c] = d <= T ? d : std::numeric_limits<double>::infinity();
     }
-  auto col_of_row = assignment_.solve(rows.size(), free_cols_.size(), cost_);
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    if (col_of_row[r] < 0) continue;
-    const std::size_t h = free_cols_[std::size_t(col_of_row[r])];
-    if (distance(objects[rows[r]], hypotheses[h]) <= T) pairs.emplace_back(rows[r], h);
-  }
+  assignment_.hungarian(cost_, rows.size(), free_cols_.size(), col_of_row_);
+  for (std::size_t r = 0; r < rows.size(); ++r)
+    if (col_of_row_[r] >= 0) pairs.emplace_back(rows[r], free_cols_[std::size_t(col_of_row_[r])]);
 }
 
 MotCounts ClearMot::add_frame(std::span<const TruthObject> objects, std::span<const Hypothesis> hypotheses) {

@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "min_cost_assignment.h"
+#include "pnlidar/assignment/assignment.h"
 
 namespace pnlidar::eval {
 
@@ -107,7 +107,8 @@ class ClearMot {
   std::vector<std::pair<std::int64_t, std::size_t>> hypothesis_ids_, object_ids_;  // sorted (id, index)
   std::vector<std::pair<std::size_t, std::size_t>> pairs_;
   std::vector<double> cost_;
-  MinCostAssignment assignment_;
+  std::vector<int> col_of_row_;
+  assignment::AssignmentSolver assignment_;
 };
 
 }  // namespace pnlidar::eval

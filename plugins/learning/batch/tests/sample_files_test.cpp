@@ -55,10 +55,11 @@ TEST(SampleFiles, ReadsBackBitForBit) {
 }
 
 TEST(SampleFiles, ReadsSparseLinesLabelsWithoutPlusAndSkipsBlankLines) {
-  const SampleTable t = parse_rows("1 2:3.5\r\n\n   \n-1 1:+2 3:-1e2\n", kThree, "t");
-  ASSERT_EQ(t.rows(), 2u);
-  EXPECT_EQ(t.labels, (std::vector<std::int8_t>{1, -1}));
-  EXPECT_EQ(t.values, (std::vector<float>{0, 3.5f, 0, 2, 0, -100}));
+  // The last line is a label alone: a row of zeros, with no newline after it.
+  const SampleTable t = parse_rows("1 2:3.5\r\n\n   \n-1 1:+2 3:-1e2\n+1", kThree, "t");
+  ASSERT_EQ(t.rows(), 3u);
+  EXPECT_EQ(t.labels, (std::vector<std::int8_t>{1, -1, 1}));
+  EXPECT_EQ(t.values, (std::vector<float>{0, 3.5f, 0, 2, 0, -100, 0, 0, 0}));
 }
 
 TEST(SampleFiles, NamesTheFileAndLineOfABadRow) {
@@ -87,6 +88,7 @@ TEST(SampleFiles, RefusesABadSidecar) {
   EXPECT_NE(error("{\"signature\": \"x\", ").find("s.libsvm.json: not a JSON sidecar"), std::string::npos);
   EXPECT_EQ(error("{\"dimension\": 3}"),
             "s.libsvm.json: the sidecar needs a non-empty string \"signature\" (the feature set of the rows)");
+  EXPECT_EQ(error("{\"signature\": \"x\"}"), "s.libsvm.json: the sidecar needs a positive integer \"dimension\"");
   EXPECT_EQ(error("{\"signature\": \"x\", \"dimension\": 0}"),
             "s.libsvm.json: the sidecar needs a positive integer \"dimension\"");
   EXPECT_EQ(error("{\"signature\": \"x\", \"dimension\": \"3\"}"),
@@ -96,24 +98,33 @@ TEST(SampleFiles, RefusesABadSidecar) {
             "s.libsvm.json: the sidecar needs a non-empty string \"signature\" (the feature set of the rows)");
 }
 
-TEST(SampleFiles, ReadsAFileWithItsSidecarAndNamesAMissingOne) {
+TEST(SampleFiles, ReadsAFileWithItsSidecarAndNamesAMissingOrBadOne) {
   const auto dir = std::filesystem::temp_directory_path() / ("pnlidar-sample-files-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto file = dir / "s.libsvm";
+  auto read_error = [&] {
+    try {
+      read(file);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
   std::ofstream(file) << "+1 1:1 2:2 3:3\n-1 1:4 2:5 3:6\n";
-  try {
-    read(file);
-    ADD_FAILURE() << "expected an error for the missing sidecar";
-  } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), (dir / "s.libsvm.json").string() +
-                                         ": cannot open the sidecar (it says which "
-                                         "features the rows are)");
-  }
+  EXPECT_EQ(read_error(),
+            (dir / "s.libsvm.json").string() + ": cannot open the sidecar (it says which features the rows are)");
+  std::ofstream(sidecar_path(file)) << R"({"signature": "test/1:a,b,c"})";
+  EXPECT_EQ(read_error(), (dir / "s.libsvm.json").string() + ": the sidecar needs a positive integer \"dimension\"");
   std::ofstream(sidecar_path(file)) << sidecar_text(kThree);
   const SampleTable t = read(file);
   EXPECT_EQ(t.about.signature, kThree.signature);
   EXPECT_EQ(t.values, (std::vector<float>{1, 2, 3, 4, 5, 6}));
   EXPECT_EQ(sidecar_path(file).filename(), "s.libsvm.json");
+  // A bad row is named by the file's full path and its line.
+  std::ofstream(file) << "+1 1:1 2:2 3:3\n-1 1:4 4:5\n";
+  EXPECT_EQ(read_error(), file.string() + ":2: feature index 4 is outside 1..3 (the sidecar's dimension)");
+  std::filesystem::remove(file);
+  EXPECT_EQ(read_error(), file.string() + ": cannot open the sample file");
   std::filesystem::remove_all(dir);
 }
 

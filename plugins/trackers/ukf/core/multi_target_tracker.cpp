@@ -143,7 +143,7 @@ const StepResult& MultiTargetTracker::step(const FrameInput& in) {
       if (d2 <= gate_) cost_[i * cols + j] = config_.correlation_log ? d2 + m.log_det_S : d2;
     }
   }
-  solver_.solve(config_.association, cost_, rows, cols, assignment_);
+  associate(config_.association, solver_, cost_, rows, cols, assignment_);
 
   // Update the chosen pairs; everything else coasts on its prediction.
   observation_used_.assign(cols, 0);

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "assignment.h"
+#include "association.h"
 #include "estimators.h"
 #include "motion_model.h"
 #include "track_birth.h"
@@ -124,7 +124,7 @@ class MultiTargetTracker {
   std::vector<Track> tracks_;
   std::vector<Track> survivors_;
   TrackBirth birth_;
-  AssignmentSolver solver_;
+  assignment::AssignmentSolver solver_;
   std::int64_t next_id_ = 1;
   bool has_stamp_ = false;
   double last_stamp_ = 0;

@@ -17,7 +17,7 @@ Birth TrackBirth::birth_of(const Candidate& c) {
 
 void TrackBirth::step(std::uint64_t frame, double stamp, std::span<const Observation> observations,
                       std::span<const int> unmatched, const ObservationModel& model, const SensorPose2& pose,
-                      const BirthRules& rules, AssociationKind association, AssignmentSolver& solver,
+                      const BirthRules& rules, AssociationKind association, assignment::AssignmentSolver& solver,
                       std::vector<Birth>& born) {
   // Forget the candidates that went quiet for too long.
   kept_.clear();
@@ -44,7 +44,7 @@ void TrackBirth::step(std::uint64_t frame, double stamp, std::span<const Observa
       if (d2 <= rules.gate) cost_[i * cols + j] = d2;
     }
   }
-  solver.solve(association, cost_, rows, cols, assignment_);
+  associate(association, solver, cost_, rows, cols, assignment_);
 
   extended_.assign(cols, 0);
   const std::size_t before = candidates_.size();

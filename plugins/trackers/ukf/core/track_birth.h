@@ -12,7 +12,7 @@
 #include <span>
 #include <vector>
 
-#include "assignment.h"
+#include "association.h"
 #include "observation_model.h"
 
 namespace pnlidar::tracking {
@@ -36,7 +36,7 @@ class TrackBirth {
   // Appends the candidates that reached the rule to `born`, and forgets them.
   void step(std::uint64_t frame, double stamp, std::span<const Observation> observations,
             std::span<const int> unmatched, const ObservationModel& model, const SensorPose2& pose,
-            const BirthRules& rules, AssociationKind association, AssignmentSolver& solver,
+            const BirthRules& rules, AssociationKind association, assignment::AssignmentSolver& solver,
             std::vector<Birth>& born);
   void clear() { candidates_.clear(); }
   std::size_t candidates() const { return candidates_.size(); }

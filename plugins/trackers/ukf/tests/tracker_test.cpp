@@ -91,6 +91,13 @@ double d2_per_m2_along_x(const Feeder& f) {
   return m.S_inv(0, 0);
 }
 
+TEST(Gating, ChiSquareQuantileForTwoDegreesOfFreedom) {
+  EXPECT_NEAR(chi_square_2dof_quantile(0.99), 9.2103404, 1e-6);  // -2 ln 0.01
+  EXPECT_NEAR(chi_square_2dof_quantile(0.95), 5.9914645, 1e-6);
+  // The CDF of chi2(2) is 1 - exp(-x/2): the quantile inverts it.
+  for (double p : {0.1, 0.5, 0.9, 0.999}) EXPECT_NEAR(1 - std::exp(-chi_square_2dof_quantile(p) / 2), p, 1e-12);
+}
+
 TEST(Gating, ChiSquareQuantileOnTheSquaredMahalanobisDistance) {
   for (double target_d2 : {9.0, 9.4}) {
     Feeder f = established(cartesian_config());

@@ -3,14 +3,15 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
-#include "assignment.h"
+#include "pnlidar/assignment/assignment.h"
 
-namespace pnlidar::tracking {
+namespace pnlidar::assignment {
 namespace {
 
-constexpr double kGated = std::numeric_limits<double>::infinity();
+constexpr double kForbidden = std::numeric_limits<double>::infinity();
 
 double total(const std::vector<double>& cost, std::size_t cols, const std::vector<int>& a) {
   double sum = 0;
@@ -26,7 +27,7 @@ void expect_valid(const std::vector<double>& cost, std::size_t rows, std::size_t
   for (std::size_t r = 0; r < rows; ++r) {
     if (a[r] < 0) continue;
     ASSERT_LT(std::size_t(a[r]), cols);
-    EXPECT_TRUE(std::isfinite(cost[r * cols + std::size_t(a[r])])) << "row " << r << " took a gated entry";
+    EXPECT_TRUE(std::isfinite(cost[r * cols + std::size_t(a[r])])) << "row " << r << " took a forbidden entry";
     EXPECT_EQ(used[std::size_t(a[r])]++, 0) << "column " << a[r] << " used twice";
   }
 }
@@ -52,29 +53,22 @@ void brute_force(const std::vector<double>& cost, std::size_t rows, std::size_t 
   }
 }
 
-// A random cost matrix of 1 to max_size rows and columns, entries in [lo, hi), each gated
-// with probability p_gated.
+// A random cost matrix of 1 to max_size rows and columns, entries in [lo, hi), each forbidden
+// with probability p_forbidden.
 struct RandomCosts {
   std::size_t rows = 0, cols = 0;
   std::vector<double> cost;
 };
-RandomCosts random_costs(std::mt19937_64& rng, std::size_t max_size, double lo, double hi, double p_gated) {
+RandomCosts random_costs(std::mt19937_64& rng, std::size_t max_size, double lo, double hi, double p_forbidden) {
   std::uniform_int_distribution<std::size_t> size(1, max_size);
   std::uniform_real_distribution<double> value(lo, hi);
-  std::bernoulli_distribution gated(p_gated);
+  std::bernoulli_distribution forbidden(p_forbidden);
   RandomCosts m;
   m.rows = size(rng);
   m.cols = size(rng);
   m.cost.resize(m.rows * m.cols);
-  for (double& c : m.cost) c = gated(rng) ? kGated : value(rng);
+  for (double& c : m.cost) c = forbidden(rng) ? kForbidden : value(rng);
   return m;
-}
-
-TEST(ChiSquareGate, TwoDegreesOfFreedom) {
-  EXPECT_NEAR(chi_square_2dof_quantile(0.99), 9.2103404, 1e-6);  // -2 ln 0.01
-  EXPECT_NEAR(chi_square_2dof_quantile(0.95), 5.9914645, 1e-6);
-  // The CDF of chi2(2) is 1 - exp(-x/2): the quantile inverts it.
-  for (double p : {0.1, 0.5, 0.9, 0.999}) EXPECT_NEAR(1 - std::exp(-chi_square_2dof_quantile(p) / 2), p, 1e-12);
 }
 
 TEST(Hungarian, SquareTextbookCase) {
@@ -108,25 +102,71 @@ TEST(Hungarian, RectangularBothWays) {
   EXPECT_DOUBLE_EQ(total(tall, 2, a), 3.0);
 }
 
-TEST(Hungarian, GatedEntriesAreNeverTakenAndMostPairsComeFirst) {
+TEST(Hungarian, ForbiddenEntriesAreNeverTakenAndMostPairsComeFirst) {
   AssignmentSolver s;
   std::vector<int> a;
   // Row 1 can only take column 0. The cheapest single pair (0, 0) would leave it alone; the
   // optimum pairs both rows although its cost is higher.
   const std::vector<double> cost = {0.1, 5,  //
-                                    0.2, kGated};
+                                    0.2, kForbidden};
   EXPECT_EQ(s.hungarian(cost, 2, 2, a), 2u);
   EXPECT_EQ(a, (std::vector<int>{1, 0}));
   EXPECT_EQ(s.greedy(cost, 2, 2, a), 1u);  // greedy takes 0.1 first and strands row 1
   EXPECT_EQ(a, (std::vector<int>{0, -1}));
 
-  const std::vector<double> none(6, kGated);
+  const std::vector<double> none(6, kForbidden);
   EXPECT_EQ(s.hungarian(none, 2, 3, a), 0u);
   EXPECT_EQ(a, (std::vector<int>{-1, -1}));
   EXPECT_EQ(s.hungarian({}, 0, 4, a), 0u);
   EXPECT_TRUE(a.empty());
   EXPECT_EQ(s.hungarian({}, 3, 0, a), 0u);
   EXPECT_EQ(a, (std::vector<int>{-1, -1, -1}));
+}
+
+TEST(Hungarian, TallMatrixWithRowsThatCanTakeNothing) {
+  // Five rows, two columns (solved transposed inside); rows 0, 2 and 4 have no allowed
+  // entry. The cheapest single pair (3, 0) = 1 would leave row 1 alone; two pairs win.
+  const std::vector<double> cost = {kForbidden, kForbidden,  //
+                                    3,          kForbidden,  //
+                                    kForbidden, kForbidden,  //
+                                    1,          2,           //
+                                    kForbidden, kForbidden};
+  AssignmentSolver s;
+  std::vector<int> a;
+  EXPECT_EQ(s.hungarian(cost, 5, 2, a), 2u);
+  EXPECT_EQ(a, (std::vector<int>{-1, 0, -1, 1, -1}));
+  EXPECT_DOUBLE_EQ(total(cost, 2, a), 5.0);
+  EXPECT_EQ(s.greedy(cost, 5, 2, a), 1u);
+  EXPECT_EQ(a, (std::vector<int>{-1, -1, -1, 0, -1}));
+}
+
+TEST(Hungarian, FiniteCostsPairEveryRowOrColumnAtTheLeastCost) {
+  // Every size from 1 x 1 to 6 x 6 with no forbidden entry: min(rows, cols) pairs, as
+  // CLEAR MOT's matching of objects to hypotheses within the threshold needs.
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> value(0.0, 5.0);
+  AssignmentSolver s;  // reused across sizes, as in per-frame use
+  std::vector<int> a;
+  for (std::size_t rows = 1; rows <= 6; ++rows)
+    for (std::size_t cols = 1; cols <= 6; ++cols)
+      for (int trial = 0; trial < 5; ++trial) {
+        std::vector<double> cost(rows * cols);
+        for (double& c : cost) c = value(rng);
+        Best best;
+        std::vector<char> used(cols, 0);
+        brute_force(cost, rows, cols, 0, used, 0, 0.0, best);
+        ASSERT_EQ(s.hungarian(cost, rows, cols, a), std::min(rows, cols)) << rows << " x " << cols;
+        expect_valid(cost, rows, cols, a);
+        ASSERT_NEAR(total(cost, cols, a), best.cost, 1e-9) << rows << " x " << cols;
+      }
+}
+
+TEST(AssignmentSolver, RefusesACostMatrixOfTheWrongSize) {
+  AssignmentSolver s;
+  std::vector<int> a;
+  const std::vector<double> three = {1, 2, 3};
+  EXPECT_THROW(s.hungarian(three, 2, 2, a), std::invalid_argument);
+  EXPECT_THROW(s.greedy(three, 2, 2, a), std::invalid_argument);
 }
 
 TEST(Greedy, TakesTheGlobalMinimumFirstAndCanBeWorse) {
@@ -149,7 +189,7 @@ TEST(Hungarian, MatchesBruteForceOnRandomMatrices) {
   AssignmentSolver s;
   std::vector<int> a;
   for (int trial = 0; trial < 600; ++trial) {
-    // Negative entries too: costs d^2 + ln|S| can be.
+    // Negative entries too: the tracker's costs d^2 + ln|S| can be.
     const auto [rows, cols, cost] = random_costs(rng, 6, -2.0, 6.0, 0.3);
     Best best;
     std::vector<char> used(cols, 0);
@@ -179,12 +219,12 @@ TEST(Greedy, IsRepeatedGlobalMinimum) {
       if (at == left.size()) break;
       const std::size_t r = at / cols, c = at % cols;
       expected[r] = int(c);
-      for (std::size_t k = 0; k < cols; ++k) left[r * cols + k] = kGated;
-      for (std::size_t k = 0; k < rows; ++k) left[k * cols + c] = kGated;
+      for (std::size_t k = 0; k < cols; ++k) left[r * cols + k] = kForbidden;
+      for (std::size_t k = 0; k < rows; ++k) left[k * cols + c] = kForbidden;
     }
     ASSERT_EQ(a, expected) << "trial " << trial;
   }
 }
 
 }  // namespace
-}  // namespace pnlidar::tracking
+}  // namespace pnlidar::assignment

@@ -1,18 +1,26 @@
-#include "assignment.h"
+#include "pnlidar/assignment/assignment.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
-namespace pnlidar::tracking {
+namespace pnlidar::assignment {
+namespace {
 
-std::size_t AssignmentSolver::solve(AssociationKind kind, std::span<const double> cost, std::size_t rows,
-                                    std::size_t cols, std::vector<int>& row_to_col) {
-  return kind == AssociationKind::Greedy ? greedy(cost, rows, cols, row_to_col)
-                                         : hungarian(cost, rows, cols, row_to_col);
+void check_size(std::span<const double> cost, std::size_t rows, std::size_t cols, const char* solver) {
+  if (cost.size() != rows * cols)
+    throw std::invalid_argument(std::string("assignment (") + solver + "): a " + std::to_string(rows) + " x " +
+                                std::to_string(cols) + " problem needs " + std::to_string(rows * cols) +
+                                " costs, got " + std::to_string(cost.size()));
 }
+
+}  // namespace
 
 std::size_t AssignmentSolver::hungarian(std::span<const double> cost, std::size_t rows, std::size_t cols,
                                         std::vector<int>& row_to_col) {
+  check_size(cost, rows, cols, "hungarian");
   row_to_col.assign(rows, -1);
   if (rows == 0 || cols == 0) return 0;
   double largest = 0;
@@ -103,6 +111,7 @@ void AssignmentSolver::kuhn_munkres(std::size_t n, std::size_t m) {
 
 std::size_t AssignmentSolver::greedy(std::span<const double> cost, std::size_t rows, std::size_t cols,
                                      std::vector<int>& row_to_col) {
+  check_size(cost, rows, cols, "greedy");
   row_to_col.assign(rows, -1);
   entries_.clear();
   for (std::size_t r = 0; r < rows; ++r)
@@ -126,4 +135,4 @@ std::size_t AssignmentSolver::greedy(std::span<const double> cost, std::size_t r
   return pairs;
 }
 
-}  // namespace pnlidar::tracking
+}  // namespace pnlidar::assignment

@@ -1,0 +1,385 @@
+#include "pnlidar/classifiers/classifier_stage.h"
+
+#include <atomic>
+#include <cmath>
+#include <deque>
+#include <filesystem>
+#include <limits>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+
+#include "pnlidar/classify/model_file.h"
+#include "pnlidar/executor.h"
+#include "pnlidar/learning/sample_files.h"
+#include "pnlidar/types/detections.h"
+#include "pnlidar/types/features.h"
+#include "pnlidar/types/samples.h"
+#include "training.h"
+
+namespace pnlidar::classifiers {
+
+ClassifierBackend::~ClassifierBackend() = default;
+
+void declare_classifier(Contract& c, std::string doc) {
+  c.doc(std::move(doc)).category(Category::Classifier);
+  c.input<FeatureMatrix>("features", "one feature row per cluster");
+  c.output<Detections>("detections",
+                       "P(human) and the decision for every row (NaN and not human while there is no model)");
+  c.reads<TrainingSet>("training_set", "each new set is trained on; its model replaces the current one when ready");
+  c.publishes<ClassifierModel>("model", "every model this stage loads or trains, for learners and evaluators");
+  c.path("model").doc("a model file (pnlidar.model/v1) to load at open; empty: none");
+  c.path("training_samples")
+      .doc("LIBSVM-format samples (\"+1 1:v 2:v ...\") with a sidecar <file>.json {signature, dimension}, "
+           "trained on at open; empty: none");
+  c.param<double>("threshold", 0.5).range(0, 1).unit("probability").doc("a cluster is human when P(human) > threshold");
+  c.param<bool>("save_models", true)
+      .doc("with an output folder, write every model to <output>/models/<stage>/round_<k>.json and latest.json");
+  c.param<std::int64_t>("model_lag", 1).range(0, 1000000).unit("frames")
+      .doc("deterministic runs: a model trained on a set first seen at frame F is used from frame F + model_lag "
+           "(waiting for the training if need be); other runs swap it in as soon as it is ready");
+  c.param("balance", "subsample").choices({"subsample", "none"})
+      .doc("subsample: train on all of the smaller class and a seeded random subset of the larger (1:1); "
+           "none: on every sample");
+}
+
+void validate_classifier(const Params& p, std::vector<ParamIssue>& issues) {
+  if (!p.get<std::string>("model").empty() && !p.get<std::string>("training_samples").empty())
+    issues.push_back({"training_samples", "give either model (load a file) or training_samples (train at open), not both"});
+}
+
+namespace {
+
+// What a background training hands back to the frame thread.
+struct JobResult {
+  std::shared_ptr<const ScaledModel> model;
+  nlohmann::json record;
+  std::string error;
+  bool superseded = false;
+};
+
+struct Job {
+  std::int64_t round = 0;
+  std::uint64_t order = 0;      // submission order, for latest.json
+  std::uint64_t due_frame = 0;  // deterministic runs: the frame that uses its model
+  TaskHandle handle;
+  std::shared_ptr<JobResult> result;
+};
+
+// What the tasks share with the stage; kept alive by them.
+struct Shared {
+  std::shared_ptr<const ClassifierBackend> backend;
+  classify::Balance balance = classify::Balance::Subsample;
+  bool deterministic = true;
+  std::filesystem::path models_dir;  // empty: models are not written
+  Logger log;
+  std::atomic<std::uint64_t> newest_order{0};
+  std::mutex save_mutex;
+  std::uint64_t latest_saved = 0;
+
+  // round_<k>.json, then latest.json unless a later submission already wrote it. Returns
+  // an error message, empty on success: a model that cannot be written is still used.
+  std::string save(const ScaledModel& model, std::uint64_t order) {
+    if (models_dir.empty()) return {};
+    try {
+      const std::string text = model.file_json().dump() + "\n";
+      write_file_atomically(models_dir / ("round_" + std::to_string(model.round) + ".json"), text);
+      std::lock_guard lock(save_mutex);
+      if (order >= latest_saved) {
+        write_file_atomically(models_dir / "latest.json", text);
+        latest_saved = order;
+      }
+      return {};
+    } catch (const std::exception& e) {
+      log.warn("model of round {} not saved: {}", model.round, e.what());
+      return e.what();
+    }
+  }
+};
+
+std::string signature_clash(const std::string& what, const std::string& has, const std::string& features) {
+  return what + " was made for features '" + has + "', but input 'features' carries '" + features +
+         "'; a model of another feature set is never used";
+}
+
+}  // namespace
+
+struct ClassifierStage::State {
+  std::shared_ptr<ClassifierBackend> backend;
+  std::shared_ptr<Shared> shared;
+  std::string name;
+  std::uint64_t seed = 0;
+  float threshold = 0.5f;
+  std::uint64_t lag = 1;
+  bool deterministic = true;
+
+  // The feature set this stage serves: announced by the producer at open, else the first
+  // FeatureMatrix's.
+  std::string signature;
+  std::uint32_t dimension = 0;
+  bool announced = false;
+
+  std::shared_ptr<const ScaledModel> model, initial_model;
+  std::string source = "none", initial_source = "none";
+  Resource<TrainingSet> training_set;
+  Resource<ClassifierModel> model_out;
+  std::uint64_t seen_version = 0;
+  std::deque<Job> jobs;
+  std::uint64_t next_order = 1;
+
+  nlohmann::json rounds = nlohmann::json::array();
+  nlohmann::json failures = nlohmann::json::array();
+  std::uint64_t frames = 0, frames_without_model = 0;
+
+  void use(std::shared_ptr<const ScaledModel> m, std::string from) {
+    model = std::move(m);
+    source = std::move(from);
+    if (model_out) model_out.publish(model);
+  }
+
+  void finish(Job& job, std::optional<std::uint64_t> frame) {
+    job.handle.wait();
+    const JobResult& r = *job.result;
+    if (job.handle.cancelled() && !r.model) {
+      failures.push_back({{"round", job.round}, {"reason", "cancelled before it ran"}});
+      shared->log.warn("training of round {} was cancelled; the current model stays", job.round);
+      return;
+    }
+    if (r.superseded) {
+      failures.push_back({{"round", job.round}, {"reason", "superseded by a newer training set before it started"}});
+      return;
+    }
+    if (!r.error.empty() || !r.model) {
+      const std::string why = r.error.empty() ? "no model" : r.error;
+      failures.push_back({{"round", job.round}, {"reason", why}});
+      shared->log.warn("training of round {} failed; the current model stays: {}", job.round, why);
+      return;
+    }
+    nlohmann::json record = r.record;
+    record["used_from_frame"] = frame ? nlohmann::json(*frame) : nlohmann::json(nullptr);
+    rounds.push_back(std::move(record));
+    use(r.model, "training_set");
+  }
+
+  void install_finished(std::uint64_t frame) {
+    while (!jobs.empty() && jobs.front().handle.done()) {
+      finish(jobs.front(), frame);
+      jobs.pop_front();
+    }
+  }
+
+  void install_due(std::uint64_t frame) {
+    while (!jobs.empty() && jobs.front().due_frame <= frame) {
+      finish(jobs.front(), frame);
+      jobs.pop_front();
+    }
+  }
+
+  void finish_all(bool use_models) {
+    while (!jobs.empty()) {
+      if (use_models) {
+        finish(jobs.front(), std::nullopt);
+      } else {
+        jobs.front().handle.wait();
+      }
+      jobs.pop_front();
+    }
+  }
+
+  void settle_signature(const FeatureMatrix& f) {
+    if (signature.empty()) signature = f.signature;
+    if (dimension == 0) dimension = f.dimension;
+    if (f.signature != signature || f.dimension != dimension) {
+      throw std::runtime_error("input 'features' carries '" + f.signature + "' (dimension " +
+                               std::to_string(f.dimension) + ") but " +
+                               (announced ? "its producer announced '" : "earlier frames carried '") + signature +
+                               "' (dimension " + std::to_string(dimension) + ")");
+    }
+    if (model && (model->signature != f.signature || model->dimension != f.dimension))
+      throw std::runtime_error(signature_clash("the model (" + source + ", round " + std::to_string(model->round) + ")",
+                                               model->signature, f.signature));
+  }
+
+  void take_new_training_set(TaskQueue& tasks, std::uint64_t frame) {
+    if (!training_set || training_set.version() == seen_version) return;
+    seen_version = training_set.version();
+    std::shared_ptr<const TrainingSet> set = training_set.get();
+    if (!set) return;
+    if (set->signature != signature || set->dimension != dimension)
+      throw std::runtime_error(signature_clash("training set round " + std::to_string(set->round), set->signature,
+                                               signature));
+    Job job;
+    job.round = std::int64_t(set->round);
+    job.order = next_order++;
+    job.due_frame = frame + lag;
+    job.result = std::make_shared<JobResult>();
+    shared->newest_order = job.order;
+    const std::uint64_t round_seed = classify::mix_seed(seed, set->round);
+    job.handle = tasks.submit(
+        name + ": train round " + std::to_string(set->round),
+        [sh = shared, set, result = job.result, order = job.order, round_seed](std::stop_token stop) {
+          if (!sh->deterministic && sh->newest_order.load() > order) {
+            result->superseded = true;
+            return;
+          }
+          try {
+            TrainingSource src{"training set round " + std::to_string(set->round), set->signature, set->dimension,
+                               set->values, set->labels};
+            TrainingResult t = train_model(*sh->backend, src, sh->balance, round_seed, std::int64_t(set->round), stop);
+            result->record = round_record(*t.model, t.train_ms);
+            if (std::string err = sh->save(*t.model, order); !err.empty()) result->record["save_error"] = err;
+            result->model = std::move(t.model);
+          } catch (const std::exception& e) {
+            result->error = e.what();
+          }
+        },
+        OnClose::Finish);
+    jobs.push_back(std::move(job));
+  }
+};
+
+ClassifierStage::ClassifierStage(std::shared_ptr<ClassifierBackend> backend) : s_(std::make_unique<State>()) {
+  s_->backend = std::move(backend);
+}
+
+ClassifierStage::~ClassifierStage() {
+  // Normally close() did this; tasks keep only shared state, but never leave one running.
+  if (s_) s_->finish_all(false);
+}
+
+void ClassifierStage::open(StageContext& ctx, const Params& p) {
+  State& s = *s_;
+  s.backend->configure(p);
+  s.name = ctx.name();
+  s.seed = ctx.seed();
+  s.threshold = p.get<float>("threshold");
+  s.lag = p.get<std::uint64_t>("model_lag");
+  s.deterministic = ctx.deterministic();
+  s.training_set = ctx.resource<TrainingSet>("training_set");
+  s.model_out = ctx.resource<ClassifierModel>("model");
+
+  s.shared = std::make_shared<Shared>();
+  s.shared->backend = s.backend;
+  s.shared->balance = classify::parse_balance(p.get<std::string>("balance"));
+  s.shared->deterministic = s.deterministic;
+  s.shared->log = ctx.log();
+  if (p.get<bool>("save_models") && !ctx.output_dir().empty())
+    s.shared->models_dir = ctx.output_dir() / "models" / ctx.name();
+
+  const nlohmann::json& described = ctx.input_description("features");
+  if (described.is_object() && described.contains("signature") && described["signature"].is_string()) {
+    s.signature = described["signature"].get<std::string>();
+    s.dimension = described.value("dimension", 0u);
+    s.announced = true;
+  }
+
+  auto check_announced = [&](const std::string& param, const std::string& what, const std::string& has,
+                             std::uint32_t dim) {
+    if (!s.announced) return;  // checked against the first FeatureMatrix instead
+    if (has != s.signature)
+      throw ParamError(param, signature_clash(what, has, s.signature) + " (as its producer announced)");
+    if (s.dimension != 0 && dim != s.dimension)
+      throw ParamError(param, what + " has dimension " + std::to_string(dim) + ", but input 'features' has " +
+                                  std::to_string(s.dimension));
+  };
+
+  const std::string family(s.backend->family());
+  if (const std::string file = p.get<std::string>("model"); !file.empty()) {
+    std::shared_ptr<ScaledModel> m;
+    try {
+      classify::ParsedModelFile parsed = classify::read_model_file(file, family);
+      m = s.backend->load(parsed.payload, file, parsed.header.dimension);
+      m->set_header(parsed.header);
+    } catch (const std::exception& e) {
+      throw ParamError("model", e.what());
+    }
+    check_announced("model", "model file '" + file + "'", m->signature, m->dimension);
+    s.shared->save(*m, 0);
+    s.initial_source = "file:" + file;
+    s.use(m, s.initial_source);
+  } else if (const std::string file = p.get<std::string>("training_samples"); !file.empty()) {
+    TrainingResult t;
+    try {
+      const sample_files::SampleTable samples = sample_files::read(file);
+      const sample_files::Sidecar& about = samples.about;
+      check_announced("training_samples", "training samples '" + file + "'", about.signature, about.dimension);
+      TrainingSource src{"training samples '" + file + "'", about.signature, about.dimension, samples.values,
+                         samples.labels};
+      t = train_model(*s.backend, src, s.shared->balance, classify::mix_seed(s.seed, 0), 0, {});
+    } catch (const ParamError&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw ParamError("training_samples", e.what());
+    }
+    s.shared->save(*t.model, 0);
+    nlohmann::json record = round_record(*t.model, t.train_ms);
+    record["used_from_frame"] = 0;
+    s.rounds.push_back(std::move(record));
+    s.initial_source = "training_samples:" + file;
+    s.use(t.model, s.initial_source);
+  }
+  s.initial_model = s.model;
+}
+
+void ClassifierStage::process(FrameContext& f) {
+  State& s = *s_;
+  std::shared_ptr<const FeatureMatrix> features = f.in_ptr<FeatureMatrix>("features");
+  if (!features) throw std::runtime_error("no FeatureMatrix on input 'features'");
+  const std::uint64_t frame = f.index();
+  s.settle_signature(*features);
+  if (!s.deterministic) s.install_finished(frame);
+  s.take_new_training_set(f.stage().tasks(), frame);
+  if (s.deterministic) s.install_due(frame);
+  s.settle_signature(*features);  // a model swapped in now must fit this frame too
+
+  const std::size_t n = features->rows();
+  if (features->values.size() != n * features->dimension)
+    throw std::runtime_error("input 'features': " + std::to_string(features->values.size()) +
+                             " values are not whole rows of dimension " + std::to_string(features->dimension));
+  auto& out = f.emplace<Detections>("detections");
+  out.header = features->header;
+  out.clusters = features->clusters;
+  out.features = features;
+  out.threshold = s.threshold;
+  out.classifier = std::string(s.backend->family());
+  out.human.assign(n, 0);
+  ++s.frames;
+  if (!s.model) {
+    out.probability.assign(n, std::numeric_limits<float>::quiet_NaN());
+    out.model_round = -1;
+    ++s.frames_without_model;
+    return;
+  }
+  out.model_round = s.model->round;
+  out.probability.resize(n);
+  s.model->predict(features->values, out.probability);
+  for (std::size_t k = 0; k < n; ++k) out.human[k] = out.probability[k] > s.threshold;
+}
+
+void ClassifierStage::close(StageContext&) {
+  // A training still running is finished, not cancelled: its task saves its model.
+  s_->finish_all(true);
+}
+
+void ClassifierStage::reset() {
+  State& s = *s_;
+  s.finish_all(false);
+  s.model = s.initial_model;
+  s.source = s.initial_source;
+  if (s.training_set) s.seen_version = s.training_set.version();
+}
+
+nlohmann::json ClassifierStage::metrics() const {
+  const State& s = *s_;
+  return {{"kind", "classifier"},
+          {"family", std::string(s.backend->family())},
+          {"model_source", s.source},
+          {"current_round", s.model ? s.model->round : -1},
+          {"rounds_trained", s.rounds.size()},
+          {"rounds", s.rounds},
+          {"failed", s.failures},
+          {"frames", s.frames},
+          {"frames_without_model", s.frames_without_model}};
+}
+
+}  // namespace pnlidar::classifiers

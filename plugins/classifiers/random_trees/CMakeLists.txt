@@ -1,0 +1,27 @@
+# classifiers.random_trees: OpenCV's random forest on the shared classifier stage.
+add_library(pnlidar_random_trees_core STATIC core/random_forest.cpp)
+add_library(pnlidar::random_trees_core ALIAS pnlidar_random_trees_core)
+target_include_directories(pnlidar_random_trees_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(pnlidar_random_trees_core PUBLIC pnlidar::opencv_ml pnlidar::opencv_core)
+target_compile_features(pnlidar_random_trees_core PUBLIC cxx_std_20)
+target_compile_options(pnlidar_random_trees_core PRIVATE -Wall -Wextra)
+set_target_properties(pnlidar_random_trees_core PROPERTIES POSITION_INDEPENDENT_CODE ON
+                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+pnlidar_add_plugin(classifiers_random_trees SOURCES random_trees_stage.cpp
+                   LIBRARIES pnlidar_random_trees_core pnlidar::classifier_common)
+
+if(PNLIDAR_BUILD_TESTS)
+  add_executable(random_trees_core_test tests/random_forest_test.cpp)
+  target_link_libraries(random_trees_core_test PRIVATE pnlidar_random_trees_core pnlidar::classifier_testing
+                        GTest::gtest_main)
+  gtest_discover_tests(random_trees_core_test DISCOVERY_TIMEOUT 60)
+
+  pnlidar_add_plugin_test(random_trees_stage_test PLUGIN classifiers_random_trees
+                          SOURCES tests/random_trees_stage_test.cpp
+                          LIBRARIES pnlidar::classifier_core pnlidar::classifier_testing)
+  target_compile_definitions(random_trees_stage_test PRIVATE
+    PNLIDAR_CLASSIFIER_FIXTURE_DIR="${PNLIDAR_CLASSIFIER_FIXTURE_DIR}"
+    PNLIDAR_CLASSIFIER_PLUGIN="$<TARGET_FILE:pnlidar_classifiers_random_trees>")
+  add_dependencies(random_trees_stage_test pnlidar_fixture_classifiers)
+endif()

@@ -1,0 +1,114 @@
+// The random forest core: training, votes, its text form.
+
+#include <gtest/gtest.h>
+
+#include "core/random_forest.h"
+#include "synthetic_samples.h"
+
+namespace pnlidar::classify {
+namespace {
+
+using testing::Samples;
+
+double accuracy(const RandomForest& f, const Samples& test) {
+  std::vector<float> p(test.rows());
+  f.predict(test.values, p);
+  return testing::accuracy(p, test.labels);
+}
+
+TEST(RandomForest, SeparatesGaussianBlobsIn10D) {
+  const Samples train = testing::gaussian_blobs(150, 150, 10, 5.0, 1);
+  const Samples test = testing::gaussian_blobs(300, 300, 10, 5.0, 2);
+  const RandomForest f = RandomForest::train(train.values, train.labels, 10, {});
+  EXPECT_EQ(f.trees(), 100);
+  EXPECT_GT(accuracy(f, test), 0.95);
+}
+
+TEST(RandomForest, ProbabilityIsTheFractionOfTreesVotingHuman) {
+  const Samples train = testing::gaussian_blobs(80, 80, 4, 2.0, 3);
+  ForestParams params;
+  params.trees = 7;
+  const RandomForest f = RandomForest::train(train.values, train.labels, 4, params);
+  const Samples test = testing::gaussian_blobs(30, 30, 4, 2.0, 4);
+  std::vector<float> p(test.rows());
+  f.predict(test.values, p);
+  bool some_between = false;
+  for (float v : p) {
+    // k / 7 for a whole number of trees k.
+    EXPECT_NEAR(v * 7, std::round(v * 7), 1e-5) << v;
+    some_between = some_between || (v > 0 && v < 1);
+  }
+  EXPECT_TRUE(some_between);
+  // Probabilities order the classes: the positive centre scores higher than the negative.
+  std::vector<float> centres = {1, 1, 1, 1, -1, -1, -1, -1};
+  std::vector<float> pc(2);
+  f.predict(centres, pc);
+  EXPECT_GT(pc[0], 0.9f);
+  EXPECT_LT(pc[1], 0.1f);
+}
+
+TEST(RandomForest, VotesExactlyAsOpenCVsGetVotes) {
+  const Samples train = testing::realistic_features(300, 300, 13);
+  const RandomForest f = RandomForest::train(train.values, train.labels, 71, {}, 3);
+  const Samples test = testing::realistic_features(200, 200, 14);
+  std::vector<float> flat(test.rows()), opencv(test.rows());
+  f.predict(test.values, flat);
+  f.predict_opencv(test.values, opencv);
+  EXPECT_EQ(flat, opencv);
+  // Rows right on the thresholds go left in both.
+  std::vector<float> on(71 * 8, 0.0f);
+  std::vector<float> a(8), b(8);
+  for (std::size_t i = 0; i < on.size(); ++i) on[i] = train.values[i * 37 % train.values.size()];
+  f.predict(on, a);
+  f.predict_opencv(on, b);
+  EXPECT_EQ(a, b);
+  // A value OpenCV reads as missing is left to OpenCV.
+  on[5] = cv::ml::TrainData::missingValue();
+  f.predict(on, a);
+  f.predict_opencv(on, b);
+  EXPECT_EQ(a, b);
+}
+
+TEST(RandomForest, TrainingIsSeededAndTheTextFormRoundTrips) {
+  const Samples train = testing::realistic_features(100, 100, 5);
+  const RandomForest a = RandomForest::train(train.values, train.labels, 71, {}, 9);
+  const RandomForest b = RandomForest::train(train.values, train.labels, 71, {}, 9);
+  const RandomForest c = RandomForest::train(train.values, train.labels, 71, {}, 10);
+  EXPECT_EQ(a.to_text(), b.to_text());
+  EXPECT_NE(a.to_text(), c.to_text());
+  const RandomForest back = RandomForest::from_text(a.to_text(), 71);
+  const Samples test = testing::realistic_features(50, 50, 6);
+  std::vector<float> pa(test.rows()), pb(test.rows());
+  a.predict(test.values, pa);
+  back.predict(test.values, pb);
+  EXPECT_EQ(pa, pb);
+  EXPECT_EQ(back.trees(), a.trees());
+}
+
+TEST(RandomForest, ParametersReachOpenCV) {
+  const Samples train = testing::gaussian_blobs(40, 40, 9, 2.0, 7);
+  ForestParams params;
+  params.trees = 5;
+  params.max_depth = 3;
+  params.min_sample_count = 4;
+  params.active_vars = 2;
+  const RandomForest f = RandomForest::train(train.values, train.labels, 9, params);
+  EXPECT_EQ(f.trees(), 5);
+  EXPECT_EQ(f.opencv().getMaxDepth(), 3);
+  EXPECT_EQ(f.opencv().getMinSampleCount(), 4);
+  EXPECT_EQ(f.opencv().getActiveVarCount(), 2);
+}
+
+TEST(RandomForest, RefusesBadInput) {
+  const Samples train = testing::gaussian_blobs(10, 10, 3, 2.0, 8);
+  std::vector<std::int8_t> one_class(train.rows(), 1);
+  EXPECT_THROW(RandomForest::train(train.values, one_class, 3, {}), std::invalid_argument);
+  EXPECT_THROW(RandomForest::train(train.values, train.labels, 4, {}), std::invalid_argument);
+  const RandomForest f = RandomForest::train(train.values, train.labels, 3, {});
+  EXPECT_THROW(RandomForest::from_text(f.to_text(), 4), std::invalid_argument);
+  EXPECT_THROW(RandomForest::from_text("%YAML:1.0\nnot: a forest\n", 3), std::invalid_argument);
+  EXPECT_THROW(RandomForest::from_text("{{{", 3), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace pnlidar::classify

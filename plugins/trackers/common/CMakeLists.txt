@@ -1,0 +1,20 @@
+# The assignment solvers shared by trackers.ukf (track-observation association) and
+# eval.tracking (CLEAR MOT matching). Not a plugin: one static library, plain C++20.
+add_library(pnlidar_assignment STATIC src/assignment.cpp)
+add_library(pnlidar::assignment ALIAS pnlidar_assignment)
+target_include_directories(pnlidar_assignment PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
+target_compile_features(pnlidar_assignment PUBLIC cxx_std_20)
+target_compile_options(pnlidar_assignment PRIVATE -Wall -Wextra)
+set_target_properties(pnlidar_assignment PROPERTIES
+  POSITION_INDEPENDENT_CODE ON
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
+
+if(PNLIDAR_BUILD_TESTS)
+  # Hungarian and greedy against exhaustive search and the greedy rule spelled out.
+  add_executable(assignment_test tests/assignment_test.cpp)
+  target_link_libraries(assignment_test PRIVATE pnlidar::assignment GTest::gtest_main)
+  # The suites (Hungarian, Greedy) are named for the solver; the prefix keeps their ctest
+  # names apart from other folders'.
+  gtest_discover_tests(assignment_test TEST_PREFIX "assignment." DISCOVERY_TIMEOUT 60)
+endif()
