@@ -70,6 +70,7 @@ class ExecutorImpl {
       for (int r : vs.resources) rt->resources.push_back(cells[std::size_t(r)].get());
       rt->expected_frames = &expected_frames;
       rt->stop = options.stop;
+      rt->resume = options.resume;
       queues.push_back(std::make_unique<StageTaskQueue>(pool, rt->log));
       rt->tasks = queues.back().get();
       contexts.push_back(std::make_unique<StageContext>(*rt));
@@ -93,6 +94,7 @@ class ExecutorImpl {
   std::uint64_t frames = 0;
   std::uint64_t expected_frames = 0;
   std::vector<float> frame_ms;  // whole-frame latency, every stage included
+  std::vector<std::uint16_t> frame_tasks;  // background tasks in flight during each frame
   bool opened = false, closed = false;
   nlohmann::json metrics = nlohmann::json::object();
 };
@@ -161,6 +163,7 @@ bool Executor::tick(const std::vector<std::pair<std::string, Packet>>& inputs) {
     if (!found) throw RuntimeError(fmt::format("'{}' is not a graph input of this pipeline", name));
   }
   auto frame_start = Clock::now();
+  const std::size_t tasks_at_start = I.pool.pending();
   I.commit_resources();
   const std::uint64_t index = I.frames;
   for (std::size_t i = 0; i < I.runtimes.size(); ++i) {
@@ -190,6 +193,8 @@ bool Executor::tick(const std::vector<std::pair<std::string, Packet>>& inputs) {
   }
   ++I.frames;
   I.frame_ms.push_back(std::chrono::duration<float, std::milli>(Clock::now() - frame_start).count());
+  // A task submitted during this frame counts too: it runs beside the frames that follow.
+  I.frame_tasks.push_back(std::uint16_t(std::min<std::size_t>(65535, std::max(tasks_at_start, I.pool.pending()))));
   if (I.options.on_frame) {
     // Elapsed time is the caller's to measure; progress reports count and expectation.
     I.options.on_frame(Progress{I.frames, I.expected_frames, 0.0});
@@ -274,14 +279,31 @@ std::vector<StageTiming> Executor::timings() const {
 
 StageTiming Executor::frame_timing() const { return summarise("frame", "", impl_->frame_ms); }
 
+namespace {
+StageTiming frames_where(const std::vector<float>& ms, const std::vector<std::uint16_t>& tasks, bool busy,
+                         const char* name) {
+  std::vector<float> picked;
+  for (std::size_t f = 0; f < ms.size() && f < tasks.size(); ++f)
+    if ((tasks[f] > 0) == busy) picked.push_back(ms[f]);
+  return summarise(name, "", picked);
+}
+}  // namespace
+
+StageTiming Executor::frame_timing_busy() const {
+  return frames_where(impl_->frame_ms, impl_->frame_tasks, true, "frame_during_background_tasks");
+}
+StageTiming Executor::frame_timing_idle() const {
+  return frames_where(impl_->frame_ms, impl_->frame_tasks, false, "frame_without_background_tasks");
+}
+
 std::string Executor::frame_times_csv() const {
   const auto& I = *impl_;
-  std::string out = "frame,frame_ms";
+  std::string out = "frame,frame_ms,background_tasks";
   for (const auto& rt : I.runtimes) out += "," + rt->name();
   out += "\n";
   std::vector<std::size_t> next(I.runtimes.size(), 0);
   for (std::size_t f = 0; f < I.frame_ms.size(); ++f) {
-    out += fmt::format("{},{:.4f}", f, I.frame_ms[f]);
+    out += fmt::format("{},{:.4f},{}", f, I.frame_ms[f], f < I.frame_tasks.size() ? I.frame_tasks[f] : 0);
     for (std::size_t s = 0; s < I.runtimes.size(); ++s) {
       const StageRuntime& rt = *I.runtimes[s];
       out += ',';
@@ -302,6 +324,8 @@ RunReport Executor::run() {
     report.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
     report.timings = timings();
     report.frame_timing = frame_timing();
+    report.frame_timing_busy = frame_timing_busy();
+    report.frame_timing_idle = frame_timing_idle();
     report.frame_times_csv = frame_times_csv();
     report.run_info = pipeline_json(I.pipeline);
     report.metrics = I.metrics;

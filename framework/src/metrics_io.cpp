@@ -61,7 +61,10 @@ nlohmann::json timings_json(const RunReport& report) {
   for (const auto& t : report.timings) stages[t.name] = timing_json(t);
   double fps = report.wall_s > 0 ? double(report.frames) / report.wall_s : 0.0;
   return {{"frames", report.frames}, {"wall_s", report.wall_s}, {"frames_per_s", fps},
-          {"frame", timing_json(report.frame_timing)}, {"stages", stages}};
+          {"frame", timing_json(report.frame_timing)},
+          {"frame_during_background_tasks", timing_json(report.frame_timing_busy)},
+          {"frame_without_background_tasks", timing_json(report.frame_timing_idle)},
+          {"stages", stages}};
 }
 
 namespace {

@@ -36,6 +36,7 @@ struct StageRuntime {
   bool opened = false;
   std::uint64_t* expected_frames = nullptr;
   const std::atomic<bool>* stop = nullptr;
+  bool resume = false;
   std::vector<float> durations_ms;
   std::vector<std::uint32_t> duration_frames;  // the frame of each duration (skipped frames have none)
 

@@ -26,6 +26,7 @@ const std::filesystem::path& StageContext::pipeline_dir() const { return rt_.pip
 bool StageContext::deterministic() const { return rt_.deterministic; }
 TaskQueue& StageContext::tasks() { return *rt_.tasks; }
 bool StageContext::stop_requested() const { return rt_.stop && rt_.stop->load(); }
+bool StageContext::resuming() const { return rt_.resume; }
 void StageContext::set_expected_frames(std::uint64_t n) {
   if (rt_.expected_frames) *rt_.expected_frames = n;
 }

@@ -129,6 +129,18 @@ TEST(Cli, ConfigurationErrorsExitWithTwoAndRunNothing) {
   EXPECT_EQ(cli("frobnicate").code, 2);
 }
 
+TEST(Cli, ResumeNeedsTheOutputFolderOfAnEarlierRun) {
+  Result none = cli("run " + pipeline("sum.yaml") + " --resume");
+  EXPECT_EQ(none.code, 2) << none.out;
+  EXPECT_NE(none.out.find("--resume continues the run in an --output folder"), std::string::npos) << none.out;
+  Result missing = cli("run " + pipeline("sum.yaml") + " --resume -o /no/such/run");
+  EXPECT_EQ(missing.code, 2) << missing.out;
+  EXPECT_NE(missing.out.find("/no/such/run: nothing to resume"), std::string::npos) << missing.out;
+  TempDir tmp;
+  EXPECT_EQ(cli("run " + pipeline("sum.yaml") + " -q -o " + tmp.path().string()).code, 0);
+  EXPECT_EQ(cli("run " + pipeline("sum.yaml") + " -q --resume -o " + tmp.path().string()).code, 0);
+}
+
 TEST(Cli, AcceptsGlobalOptionsAfterTheCommand) {
   std::string cmd = std::string(PNLIDAR_CLI) + " describe fixture.add --plugin-path " + fixture("good").string() +
                     " > /dev/null 2>&1";

@@ -301,6 +301,23 @@ TEST(Executor, FramesKeepFlowingWhileABackgroundTaskRuns) {
   EXPECT_LT(ms, 250.0);
 }
 
+TEST(Executor, TellsTheFramesThatRanBesideABackgroundTaskFromTheOthers) {
+  // The first round is submitted in frame 2 (every 3 inputs) and trains for longer than the
+  // whole run: frames 0 and 1 ran alone, frames 2 to 11 beside it.
+  auto l = load(kLearning, {"train.train_ms=400", "train.lag=1000"});
+  Executor ex(std::move(l->pipeline));
+  RunReport r = ex.run();
+  EXPECT_EQ(r.frame_timing_idle.calls, 2u);
+  EXPECT_EQ(r.frame_timing_busy.calls, 10u);
+  EXPECT_EQ(r.frame_timing.calls, 12u);
+  std::istringstream csv(r.frame_times_csv);
+  std::string line;
+  std::getline(csv, line);
+  std::vector<int> tasks;
+  while (std::getline(csv, line)) tasks.push_back(std::stoi(line.substr(line.find(',', line.find(',') + 1) + 1)));
+  EXPECT_EQ(tasks, (std::vector<int>{0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1}));
+}
+
 TEST(Executor, ARunEndsCleanlyWithATaskStillTraining) {
   auto l = load(kLearning, {"train.train_ms=100", "train.lag=1000", "src.count=3"});
   Executor ex(std::move(l->pipeline));
@@ -334,7 +351,9 @@ TEST(Executor, WritesMetricsAndTimingsAtomically) {
   EXPECT_EQ(metrics["sum3"]["sum"], 30.0);
   EXPECT_EQ(timings["frames"], 4);
   std::string csv = read(tmp / "frame_times.csv");
-  EXPECT_EQ(csv.substr(0, csv.find('\n')), "frame,frame_ms,src,x2,x3,sum2,sum3");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "frame,frame_ms,background_tasks,src,x2,x3,sum2,sum3");
+  EXPECT_EQ(timings["frame_without_background_tasks"]["calls"], 4);
+  EXPECT_EQ(timings["frame_during_background_tasks"]["calls"], 0);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);
   for (const auto& e : std::filesystem::directory_iterator(tmp.path()))
     EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();

@@ -31,6 +31,7 @@ struct RunOptions {
   std::filesystem::path output;
   std::optional<std::uint64_t> frames;
   bool quiet = false;
+  bool resume = false;  // continue the run in `output`: learned samples and models are read back
 };
 int run_pipeline(const CommonOptions& common, const RunOptions& options);
 

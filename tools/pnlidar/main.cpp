@@ -38,6 +38,8 @@ int main(int argc, char** argv) {
   runcmd->add_option("--output,-o", run.output, "Folder for metrics.json, timings.json and sink outputs");
   runcmd->add_option("--frames,-n", run.frames, "Stop after this many frames");
   runcmd->add_flag("--quiet,-q", run.quiet, "No progress bar or summary");
+  runcmd->add_flag("--resume", run.resume,
+                   "Continue the run in --output: stages read back what they saved (samples, models)");
 
   SimulateOptions sim;
   auto* simulatecmd = app.add_subcommand("simulate", "Render a simulator scenario to PCD files with L-CAS labels");

@@ -60,6 +60,11 @@ void print_summary(const ValidatedPipeline& vp, const RunReport& r, const std::f
   if (r.frame_timing.calls > 0)
     std::cout << fmt::format("frame latency: median {:.3f} ms, p95 {:.3f} ms, max {:.3f} ms\n",
                              r.frame_timing.median_ms, r.frame_timing.p95_ms, r.frame_timing.max_ms);
+  if (r.frame_timing_busy.calls > 0)
+    std::cout << fmt::format("  while training in the background ({} frames): median {:.3f} ms, p95 {:.3f} ms, "
+                             "max {:.3f} ms\n",
+                             r.frame_timing_busy.calls, r.frame_timing_busy.median_ms, r.frame_timing_busy.p95_ms,
+                             r.frame_timing_busy.max_ms);
   std::size_t width = 5;
   for (const auto& t : r.timings) width = std::max(width, t.name.size());
   std::cout << fmt::format("\n  {:<{}}  {:<24} {:>7} {:>9} {:>9} {:>9}\n", "stage", width, "type", "calls", "mean ms",
@@ -92,6 +97,17 @@ int run_pipeline(const CommonOptions& common, const RunOptions& options) {
                  e.diagnostics().size());
     return kExitConfig;
   }
+  if (options.resume) {
+    std::error_code ec;
+    if (options.output.empty()) {
+      std::fprintf(stderr, "--resume continues the run in an --output folder; none was given\n");
+      return kExitConfig;
+    }
+    if (!std::filesystem::is_directory(options.output, ec)) {
+      std::fprintf(stderr, "%s: nothing to resume: the folder does not exist\n", options.output.string().c_str());
+      return kExitConfig;
+    }
+  }
   if (!options.output.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(options.output, ec);
@@ -107,6 +123,7 @@ int run_pipeline(const CommonOptions& common, const RunOptions& options) {
   ExecutorOptions exec;
   exec.output_dir = options.output;
   exec.max_frames = options.frames;
+  exec.resume = options.resume;
   exec.stop = &g_stop;
   exec.on_frame = [&](const Progress& p) {
     std::uint64_t expected = p.expected;

@@ -36,6 +36,9 @@ struct ExecutorOptions {
   std::optional<std::uint64_t> max_frames;      // overrides the pipeline's `frames`
   std::function<void(const Progress&)> on_frame;  // called after every frame
   const std::atomic<bool>* stop = nullptr;      // set to end the run after the current frame
+  // Continue a run that was stopped or killed: stages that keep state in output_dir (samples,
+  // models) read it back at open instead of starting afresh (StageContext::resuming()).
+  bool resume = false;
 };
 
 // How a run ended.
@@ -47,6 +50,9 @@ struct RunReport {
   double wall_s = 0;
   std::vector<StageTiming> timings;  // in schedule order
   StageTiming frame_timing;          // whole frames: what a robot waits for each scan
+  // Whole frames during which a background task (a retraining) was running, and the others:
+  // what training in the background costs the frame loop.
+  StageTiming frame_timing_busy, frame_timing_idle;
   std::string frame_times_csv;       // every frame's and every stage's milliseconds (box plots)
   nlohmann::json run_info;           // what ran: pipeline, overrides, every stage's resolved parameters
   nlohmann::json metrics = nlohmann::json::object();  // evaluator instance -> its metrics
@@ -92,7 +98,10 @@ class PNLIDAR_API Executor {
   std::uint64_t frames_done() const;
   std::vector<StageTiming> timings() const;
   StageTiming frame_timing() const;
-  // "frame,frame_ms,<stage>,...": one row per frame, a stage's cell empty when it was skipped.
+  StageTiming frame_timing_busy() const;  // frames with a background task running
+  StageTiming frame_timing_idle() const;
+  // "frame,frame_ms,background_tasks,<stage>,...": one row per frame (background_tasks: how many
+  // were queued or running during it), a stage's cell empty when it was skipped.
   std::string frame_times_csv() const;
   nlohmann::json metrics() const;  // valid after close()
   const ValidatedPipeline& pipeline() const;

@@ -49,6 +49,9 @@ class PNLIDAR_API StageContext {
   void set_expected_frames(std::uint64_t n);
   // True once the run was asked to stop (Ctrl-C, --frames reached): long loops may end early.
   bool stop_requested() const;
+  // True when this run continues an earlier one in the same output_dir (`run --resume`):
+  // stages that keep state there (samples, models) read it back in open().
+  bool resuming() const;
 
   // Producers, in open(): what output `port` will carry (a feature signature, a dimension),
   // so that stages downstream can refuse a mismatch in their own open(), before any frame.
