@@ -31,6 +31,21 @@ target_compile_definitions(cli_convert_test PRIVATE
 add_dependencies(cli_convert_test pnlidar)
 gtest_discover_tests(cli_convert_test DISCOVERY_TIMEOUT 60)
 
+# Offline training from labelled data: samples pipelines, `pnlidar train`, the model in a run.
+add_executable(cli_train_test cli/train_test.cpp)
+target_include_directories(cli_train_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(cli_train_test PRIVATE pnlidar::framework nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(cli_train_test PRIVATE
+  PNLIDAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PNLIDAR_CLI="$<TARGET_FILE:pnlidar>" PNLIDAR_FIXTURE_DIR="")
+add_dependencies(cli_train_test pnlidar)
+gtest_discover_tests(cli_train_test DISCOVERY_TIMEOUT 60)
+
+# `run --resume` after a kill -9: samples, rounds and the model carried over.
+add_test(NAME cli.resume
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/resume_test.sh" "$<TARGET_FILE:pnlidar>" "${PROJECT_SOURCE_DIR}"
+                 "${CMAKE_CURRENT_BINARY_DIR}/resume")
+set_tests_properties(cli.resume PROPERTIES TIMEOUT 60)
+
 # The segmentation report tool on real (short) runs.
 add_test(NAME tools.segmentation_report
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/tools/segmentation_report_test.sh" "$<TARGET_FILE:pnlidar>"

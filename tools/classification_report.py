@@ -17,7 +17,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from pnlidar_runs import load_run, stages_of_type  # noqa: E402
+from pnlidar_runs import load_run, read_curve, stages_of_type  # noqa: E402
 
 
 def feature_set(run):
@@ -97,15 +97,6 @@ def table(paths, markdown=False):
     print("  ".join(h.ljust(w) for h, w in zip(head, widths)))
     for cells in lines:
         print("  ".join(c.ljust(w) for c, w in zip(cells, widths)))
-
-
-def read_curve(path):
-    recall, precision = [], []
-    with open(path) as f:
-        for row in csv.DictReader(f):
-            recall.append(float(row["recall"]))
-            precision.append(float(row["precision"]))
-    return recall, precision
 
 
 def pr_plot(paths, png, title, evaluator):

@@ -1,5 +1,6 @@
 """Reading the folders `pnlidar run --output <dir>` writes (run.json, metrics.json), for the
 report tools next to this file."""
+import csv
 import json
 import os
 import sys
@@ -33,3 +34,13 @@ def producer_of(run, stream):
 
 def stages_of_type(run, prefix):
     return [s for s in run["stages"] if s["type"].startswith(prefix)]
+
+
+def read_curve(path):
+    """(recall, precision) lists from a <stage>_pr.csv an evaluator wrote."""
+    recall, precision = [], []
+    with open(path) as f:
+        for row in csv.DictReader(f):
+            recall.append(float(row["recall"]))
+            precision.append(float(row["precision"]))
+    return recall, precision

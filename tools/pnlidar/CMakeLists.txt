@@ -1,4 +1,4 @@
-add_executable(pnlidar main.cpp inspect_commands.cpp run_command.cpp convert_commands.cpp progress.cpp)
+add_executable(pnlidar main.cpp inspect_commands.cpp run_command.cpp convert_commands.cpp train_command.cpp progress.cpp)
 target_link_libraries(pnlidar PRIVATE pnlidar::framework CLI11::CLI11)
 # Installed, the tool finds libpnlidar.so relative to itself, under whatever prefix the tree
 # is installed to (and the framework then finds its plugins relative to the library).

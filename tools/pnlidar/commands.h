@@ -53,6 +53,15 @@ struct ConvertOptions {
   bool quiet = false;
 };
 int convert(const CommonOptions& common, const ConvertOptions& options);
+
+struct TrainOptions {
+  std::filesystem::path samples;  // a LIBSVM-format file with its <file>.json sidecar
+  std::filesystem::path output;
+  std::string classifier = "svm";  // svm, random_trees or a full stage type
+  std::vector<std::string> sets;   // classify.<param>=<value>
+  bool quiet = false;
+};
+int train(const CommonOptions& common, const TrainOptions& options);
 // "pcd", "kitti", "pcap", "rosbag", or "" when the path does not tell.
 std::string detect_format(const std::filesystem::path& input);
 // Where shipped scenarios are looked for by name.

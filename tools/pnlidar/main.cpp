@@ -59,6 +59,15 @@ int main(int argc, char** argv) {
   convertcmd->add_option("--frames,-n", conv.frames, "Stop after this many frames");
   convertcmd->add_flag("--quiet,-q", conv.quiet, "No progress bar or summary");
 
+  TrainOptions trn;
+  auto* traincmd = app.add_subcommand("train", "Train a classifier on a sample file (what sinks.samples writes)");
+  traincmd->add_option("samples", trn.samples, "LIBSVM-format samples with their <file>.json sidecar")->required();
+  traincmd->add_option("--output,-o", trn.output, "Folder for the model (models/classify/), metrics.json, run.json")
+      ->required();
+  traincmd->add_option("--classifier", trn.classifier, "svm, random_trees or a full stage type (default: svm)");
+  traincmd->add_option("--set", trn.sets, "Classifier parameter: classify.<param>=<value> (e.g. classify.C=4)");
+  traincmd->add_flag("--quiet,-q", trn.quiet, "No summary");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -67,7 +76,7 @@ int main(int argc, char** argv) {
   }
   pnlidar::LogLevel lv;
   pnlidar::parse_log_level(level, lv);
-  if ((run.quiet || sim.quiet || conv.quiet) && lv < pnlidar::LogLevel::Warn) lv = pnlidar::LogLevel::Warn;
+  if ((run.quiet || sim.quiet || conv.quiet || trn.quiet) && lv < pnlidar::LogLevel::Warn) lv = pnlidar::LogLevel::Warn;
   pnlidar::set_log_level(lv);
 
   try {
@@ -77,6 +86,7 @@ int main(int argc, char** argv) {
     if (*runcmd) return run_pipeline(common, run);
     if (*simulatecmd) return simulate(common, sim);
     if (*convertcmd) return convert(common, conv);
+    if (*traincmd) return train(common, trn);
   } catch (const std::exception& e) {
     // Every command handles its own errors; this is the last line of defence.
     std::fprintf(stderr, "pnlidar: %s\n", e.what());

@@ -22,6 +22,7 @@ set_target_properties(pnlidar_classifier_core PROPERTIES ${_hidden_pic})
 add_library(pnlidar_classifier_common STATIC
   adapter/scaled_model.cpp
   adapter/training.cpp
+  adapter/saved_models.cpp
   adapter/classifier_stage.cpp)
 add_library(pnlidar::classifier_common ALIAS pnlidar_classifier_common)
 target_link_libraries(pnlidar_classifier_common PUBLIC pnlidar_classifier_core pnlidar::framework

@@ -2,7 +2,7 @@
 
 # LIBSVM-format sample files with a JSON sidecar: the one implementation, which
 # plugins/classifiers/common links too (training_samples, its test helper).
-add_library(pnlidar_sample_files STATIC core/src/sample_files.cpp)
+add_library(pnlidar_sample_files STATIC core/src/sample_files.cpp core/src/origins.cpp)
 add_library(pnlidar::sample_files ALIAS pnlidar_sample_files)
 target_include_directories(pnlidar_sample_files PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core/include")
 target_compile_features(pnlidar_sample_files PUBLIC cxx_std_20)
@@ -16,11 +16,12 @@ target_compile_features(pnlidar_batch_learning_core PUBLIC cxx_std_20)
 set_target_properties(pnlidar_batch_learning_core PROPERTIES POSITION_INDEPENDENT_CODE ON
                       CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
-pnlidar_add_plugin(learning_batch SOURCES batch_stage.cpp
+pnlidar_add_plugin(learning_batch SOURCES batch_stage.cpp sample_recorder.cpp
                    LIBRARIES pnlidar_batch_learning_core pnlidar::sample_files)
 
 if(PNLIDAR_BUILD_TESTS)
-  add_executable(batch_learning_core_test tests/round_schedule_test.cpp tests/sample_files_test.cpp)
+  add_executable(batch_learning_core_test tests/round_schedule_test.cpp tests/sample_files_test.cpp
+                 tests/recorded_samples_test.cpp)
   target_link_libraries(batch_learning_core_test PRIVATE pnlidar_batch_learning_core pnlidar::sample_files
                         GTest::gtest_main)
   gtest_discover_tests(batch_learning_core_test DISCOVERY_TIMEOUT 60)
@@ -30,8 +31,24 @@ if(PNLIDAR_BUILD_TESTS)
   set(_batch_fixture_dir "${CMAKE_CURRENT_BINARY_DIR}/fixture_plugins")
   pnlidar_add_plugin(learning_batch_fixture SOURCES tests/fixture_stages.cpp
                      OUTPUT_DIRECTORY "${_batch_fixture_dir}" NO_INSTALL)
-  pnlidar_add_plugin_test(batch_learning_stage_test PLUGIN learning_batch SOURCES tests/batch_stage_test.cpp
+  pnlidar_add_plugin_test(batch_learning_stage_test PLUGIN learning_batch
+                          SOURCES tests/batch_stage_test.cpp tests/batch_resume_test.cpp
                           LIBRARIES pnlidar::sample_files)
   add_dependencies(batch_learning_stage_test pnlidar_learning_batch_fixture)
   target_compile_definitions(batch_learning_stage_test PRIVATE PNLIDAR_BATCH_FIXTURE_DIR="${_batch_fixture_dir}")
+
+  # A whole learning pipeline stopped and resumed: needs the plugins of its other stages, built
+  # from folders that come later in the sorted plugin list (linked at the end; skips without them).
+  pnlidar_add_plugin_test(batch_learning_pipeline_test PLUGIN learning_batch SOURCES tests/resume_pipeline_test.cpp)
+  target_compile_definitions(batch_learning_pipeline_test PRIVATE
+    PNLIDAR_LEARNING_PIPELINE="${CMAKE_CURRENT_SOURCE_DIR}/tests/learning_pipeline.yaml")
+  function(_batch_pipeline_test_needs_plugins)
+    foreach(_plugin io_simulator filters_ground_z clustering_adaptive filters_human_size features_cluster
+                    experts_truth classifiers_svm)
+      if(TARGET pnlidar_${_plugin})
+        add_dependencies(batch_learning_pipeline_test pnlidar_${_plugin})
+      endif()
+    endforeach()
+  endfunction()
+  cmake_language(DEFER DIRECTORY "${PROJECT_SOURCE_DIR}" CALL _batch_pipeline_test_needs_plugins)
 endif()

@@ -4,27 +4,35 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
-#include <fstream>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "core/round_schedule.h"
-#include "pnlidar/executor.h"
 #include "pnlidar/learning/sample_files.h"
 #include "pnlidar/plugin.h"
 #include "pnlidar/types/samples.h"
+#include "sample_recorder.h"
 
 namespace pnlidar::plugins {
 
 namespace {
 
 constexpr std::array<const char*, 3> kPorts = {"initial", "positive", "negative"};
+constexpr std::size_t kFile = 3;  // the seed file, after the ports
+constexpr std::array<const char*, 4> kSources = {"initial", "positive", "negative", "file"};
 
 struct PortTotals {
   std::uint64_t batches = 0, positives = 0, negatives = 0;
+};
+
+// When and where a pooled sample arrived, for its line in the origins file.
+struct Arrival {
+  std::int64_t frame = -1;  // -1: from the seed file
+  std::uint8_t source = 0;  // index in kSources
 };
 
 }  // namespace
@@ -62,7 +70,16 @@ class BatchLearner : public Stage {
     name_ = ctx.name();
     log_ = &ctx.log();
     training_set_ = ctx.resource<TrainingSet>("training_set");
-    if (!ctx.output_dir().empty()) open_outputs(ctx.output_dir() / "samples");
+    RecordedRun earlier;
+    if (!ctx.output_dir().empty()) {
+      const auto dir = ctx.output_dir() / "samples";
+      if (ctx.resuming())
+        earlier = recorder_.resume(dir, name_);
+      else
+        recorder_.start(dir, name_);
+    }
+    // What was recorded fixes the feature set first, so a mismatch never touches its files.
+    if (earlier.found) restore_samples(earlier);
     for (const char* port : kPorts) {
       const nlohmann::json& about = ctx.input_description(port);
       if (about.is_object() && about.value("signature", nlohmann::json()).is_string() &&
@@ -70,54 +87,69 @@ class BatchLearner : public Stage {
         adopt(about["signature"].get<std::string>(), about["dimension"].get<std::uint32_t>(),
               fmt::format("the announcement of input '{}'", port));
     }
+    std::optional<sample_files::SampleTable> seed;
     if (const auto file = p.get<std::string>("samples"); !file.empty()) {
       try {
-        seed_samples_ = sample_files::read(file);
-        adopt(seed_samples_->about.signature, seed_samples_->about.dimension, "samples file " + file);
+        seed = sample_files::read(file);
+        adopt(seed->about.signature, seed->about.dimension, "samples file " + file);
       } catch (const std::exception& e) {
         throw ParamError("samples", e.what());
       }
     }
-    reset();
-    recorded_ = 0;  // the sample file starts with the seed file's samples
+    if (pool_.rows() == 0 && seed) {  // a resumed run already has the seed file's rows first in its files
+      for (std::size_t k = 0; k < seed->rows(); ++k)
+        add(seed->row(k), seed->labels[k], {0, -1, -1, "file"}, {-1, kFile});
+      totals_[kFile] = {1, pool_.positives(), pool_.negatives()};
+    }
+    schedule_ = learning::RoundSchedule(rules_);
+    if (earlier.found)
+      schedule_ = restore_schedule(earlier.rounds);
+    else
+      for (std::int8_t label : pool_.labels) schedule_.arrived(label);
+    base_rows_ = pool_.rows();
+    base_schedule_ = schedule_;
     record_new_samples();
     // Values published in open() are visible from the first frame: a file that fills round 0
-    // gives the classifier a model before the first scan.
-    publish_due_round(0);
+    // gives the classifier a model before the first scan (and a resumed run gives out a round that
+    // fell due just before the earlier one stopped).
+    publish_due_round(replayed_until_.value_or(0));
   }
 
   void process(FrameContext& f) override {
-    for (const char* port : kPorts)
-      if (auto batch = f.in_ptr<SampleBatch>(port)) take(*batch, port), last_sequence_ = batch->header.sequence;
+    for (const char* port : kPorts) {
+      auto batch = f.in_ptr<SampleBatch>(port);
+      if (!batch) continue;
+      if (replayed_until_ && batch->header.sequence <= *replayed_until_) {
+        skipped_replayed_ += batch->rows();  // learned from before the resumed run stopped
+        continue;
+      }
+      take(*batch, port);
+      last_sequence_ = batch->header.sequence;
+    }
     record_new_samples();
     publish_due_round(last_sequence_);
   }
 
   void close(StageContext&) override {
     record_new_samples();
-    if (samples_out_.is_open()) samples_out_.close();
+    recorder_.close();
   }
 
-  // Back to the state after open(): only the file's samples, no round given out yet. The files
-  // and the metrics keep what happened before.
+  // Back to the state after open(): the seed file's samples (or, resumed, everything read back) and
+  // the rounds given out by then. The files and the metrics keep what happened before.
   void reset() override {
-    schedule_ = learning::RoundSchedule(rules_);
-    pool_.values.clear();
-    pool_.labels.clear();
-    pool_.origins.clear();
-    if (seed_samples_) {
-      for (std::size_t k = 0; k < seed_samples_->rows(); ++k)
-        add(seed_samples_->row(k), seed_samples_->labels[k], {0, -1, -1, "file"});
-      totals_[3] = {1, pool_.positives(), pool_.negatives()};
-    }
+    pool_.labels.resize(base_rows_);
+    pool_.values.resize(base_rows_ * pool_.dimension);
+    pool_.origins.resize(base_rows_);
+    arrivals_.resize(base_rows_);
+    schedule_ = base_schedule_;
     recorded_ = pool_.rows();
   }
 
   nlohmann::json metrics() const override {
     nlohmann::json totals = nlohmann::json::object();
-    static const char* names[] = {"initial", "positive", "negative", "file"};
-    for (std::size_t i = 0; i < 4; ++i)
-      totals[names[i]] = {
+    for (std::size_t i = 0; i < kSources.size(); ++i)
+      totals[kSources[i]] = {
           {"batches", totals_[i].batches}, {"positives", totals_[i].positives}, {"negatives", totals_[i].negatives}};
     const std::uint64_t used = schedule_.used_per_class();
     return {{"kind", "learning_batches"},
@@ -127,7 +159,9 @@ class BatchLearner : public Stage {
             {"waiting",
              {{"positives", schedule_.arrived_positives() - std::min(used, schedule_.arrived_positives())},
               {"negatives", schedule_.arrived_negatives() - std::min(used, schedule_.arrived_negatives())}}},
-            {"ignored", ignored_}};
+            {"ignored", ignored_},
+            {"resumed", resumed_},
+            {"skipped_replayed", skipped_replayed_}};
   }
 
  private:
@@ -135,9 +169,7 @@ class BatchLearner : public Stage {
   void adopt(const std::string& signature, std::uint32_t dimension, const std::string& from) {
     if (!signature_) {
       signature_ = signature, pool_.signature = signature, pool_.dimension = dimension, signature_from_ = from;
-      if (!samples_path_.empty())
-        write_file_atomically(sample_files::sidecar_path(samples_path_),
-                              sample_files::sidecar_text({signature, dimension}));
+      if (recorder_.active()) recorder_.write_sidecar({signature, dimension});
       return;
     }
     if (signature != *signature_ || dimension != pool_.dimension)
@@ -170,23 +202,69 @@ class BatchLearner : public Stage {
       ignored_ += batch.rows();
       return;
     }
+    const Arrival arrival{std::int64_t(seq), std::uint8_t(port_index(port))};
     for (std::size_t k = 0; k < batch.rows(); ++k) {
-      add(batch.row(k), batch.labels[k], batch.origins.empty() ? SampleOrigin{seq, -1, -1, port} : batch.origins[k]);
+      add(batch.row(k), batch.labels[k], batch.origins.empty() ? SampleOrigin{seq, -1, -1, port} : batch.origins[k],
+          arrival);
+      schedule_.arrived(batch.labels[k]);
       ++(batch.labels[k] > 0 ? totals.positives : totals.negatives);
     }
   }
 
-  void add(std::span<const float> row, std::int8_t label, SampleOrigin origin) {
+  void add(std::span<const float> row, std::int8_t label, SampleOrigin origin, Arrival arrival) {
     pool_.values.insert(pool_.values.end(), row.begin(), row.end());
     pool_.labels.push_back(label);
     pool_.origins.push_back(std::move(origin));
-    schedule_.arrived(label);
+    arrivals_.push_back(arrival);
+  }
+
+  // A resumed run: the pool and the per-input totals from the files of the earlier one.
+  void restore_samples(const RecordedRun& earlier) {
+    const sample_files::Recorded& r = earlier.recorded;
+    for (const std::string& warning : r.warnings) log_->warn("{}", warning);
+    if (r.samples.rows() == 0) return;
+    const std::string from = "the samples recorded in " + recorder_.samples_path().string();
+    adopt(r.samples.about.signature, r.samples.about.dimension, from);
+    for (std::size_t k = 0; k < r.samples.rows(); ++k) {
+      const sample_files::Origin& o = r.origins[k];
+      const auto source = std::find(kSources.begin(), kSources.end(), std::string_view(o.port));
+      if (source == kSources.end())
+        throw std::runtime_error(fmt::format("{}:{}: port '{}' is no input of learning.batch",
+                                             sample_files::origins_path(recorder_.samples_path()).string(), k + 2,
+                                             o.port));  // line 1 is the header
+      const Arrival arrival{o.frame, std::uint8_t(source - kSources.begin())};
+      if (k == 0 || arrival.frame != arrivals_.back().frame || arrival.source != arrivals_.back().source)
+        ++totals_[arrival.source].batches;
+      add(r.samples.row(k), r.samples.labels[k], {o.sequence, o.cluster, o.track, o.expert}, arrival);
+      ++(r.samples.labels[k] > 0 ? totals_[arrival.source].positives : totals_[arrival.source].negatives);
+      if (o.frame >= 0) replayed_until_ = std::max<std::uint64_t>(replayed_until_.value_or(0), std::uint64_t(o.frame));
+    }
+    recorded_ = pool_.rows();
+  }
+
+  // A resumed run: the rounds given out before, so that none is given out twice.
+  learning::RoundSchedule restore_schedule(const nlohmann::json& rounds) {
+    rounds_ = rounds;
+    const std::uint64_t used = rounds.empty() ? 0 : rounds.back()["positives"].get<std::uint64_t>();
+    learning::RoundSchedule s;
+    try {
+      s = learning::RoundSchedule::resumed(rules_, pool_.positives(), pool_.negatives(), rounds.size(), used);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(fmt::format("{} does not fit {}: {}", recorder_.rounds_path().string(),
+                                           recorder_.samples_path().string(), e.what()));
+    }
+    resumed_ = {{"samples", pool_.rows()},
+                {"rounds", rounds.size()},
+                {"after_frame", replayed_until_ ? nlohmann::json(*replayed_until_) : nlohmann::json(nullptr)}};
+    log_->info("resumed with {} samples and {} rounds given out; frames up to {} were learned from", pool_.rows(),
+               rounds.size(), replayed_until_ ? std::to_string(*replayed_until_) : std::string("none"));
+    return s;
   }
 
   static std::size_t port_index(const char* port) {
     for (std::size_t i = 0; i < kPorts.size(); ++i)
       if (std::string_view(port) == kPorts[i]) return i;
-    return 3;
+    return kFile;
   }
 
   void publish_due_round(std::uint64_t sequence) {
@@ -213,51 +291,46 @@ class BatchLearner : public Stage {
     log_->info("round {} at frame {}: {} positives and {} negatives ({} and {} collected)", set->round, sequence,
                set->positives(), set->negatives(), schedule_.arrived_positives(), schedule_.arrived_negatives());
     training_set_.publish(std::move(set));
-    if (!rounds_path_.empty()) write_file_atomically(rounds_path_, rounds_.dump(2) + "\n");
+    recorder_.write_rounds(rounds_);
   }
 
-  void open_outputs(const std::filesystem::path& dir) {
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    samples_path_ = dir / (name_ + ".libsvm");
-    rounds_path_ = dir / (name_ + "_rounds.json");
-    samples_out_.open(samples_path_, std::ios::binary | std::ios::trunc);
-    if (!samples_out_) throw std::runtime_error(fmt::format("cannot write the sample file {}", samples_path_.string()));
-  }
-
-  // Appends the samples that arrived since the last call to the sample file, and flushes it, so
-  // that a run cut short keeps every sample it gathered.
+  // Appends the samples that arrived since the last call, with their origins, and flushes both
+  // files, so that a run cut short keeps every sample it gathered.
   void record_new_samples() {
-    if (!samples_out_.is_open()) return;
+    if (!recorder_.active()) return;
     text_.clear();
-    for (; recorded_ < pool_.rows(); ++recorded_)
+    origins_text_.clear();
+    for (; recorded_ < pool_.rows(); ++recorded_) {
       sample_files::append_row(text_, pool_.labels[recorded_], pool_.row(recorded_));
-    if (text_.empty()) return;
-    samples_out_ << text_;
-    samples_out_.flush();
-    if (!samples_out_)
-      throw std::runtime_error(fmt::format("writing the sample file {} failed", samples_path_.string()));
+      const SampleOrigin& o = pool_.origins[recorded_];
+      const Arrival& a = arrivals_[recorded_];
+      sample_files::append_origin(origins_text_,
+                                  {a.frame, kSources[a.source], o.sequence, o.cluster, o.track, o.expert});
+    }
+    recorder_.append(text_, origins_text_);
   }
 
   learning::RoundRules rules_;
-  learning::RoundSchedule schedule_;
+  learning::RoundSchedule schedule_, base_schedule_;
   std::string name_;
   const Logger* log_ = nullptr;
   Resource<TrainingSet> training_set_;
-  std::optional<sample_files::SampleTable> seed_samples_;
   std::optional<std::string> signature_;
   std::string signature_from_;
   LabelledRows pool_;                   // every sample collected, in arrival order
+  std::vector<Arrival> arrivals_;       // per pool row
+  std::size_t base_rows_ = 0;           // the pool after open(), where reset() goes back to
   std::array<PortTotals, 4> totals_{};  // initial, positive, negative, file
-  std::uint64_t ignored_ = 0, last_sequence_ = 0;
+  std::uint64_t ignored_ = 0, last_sequence_ = 0, skipped_replayed_ = 0;
   nlohmann::json rounds_ = nlohmann::json::array();
-  // Output files.
-  std::filesystem::path samples_path_, rounds_path_;
-  std::ofstream samples_out_;
-  std::size_t recorded_ = 0;  // pool rows already in the sample file
+  // Resumed: the last frame the earlier run learned from (batches up to it are replays).
+  std::optional<std::uint64_t> replayed_until_;
+  nlohmann::json resumed_;  // null unless resumed
+  SampleRecorder recorder_;
+  std::size_t recorded_ = 0;  // pool rows already in the files
   // Reused.
   std::vector<std::uint32_t> rows_;
-  std::string text_;
+  std::string text_, origins_text_;
 };
 
 }  // namespace pnlidar::plugins

@@ -5,16 +5,15 @@
 #include <deque>
 #include <filesystem>
 #include <limits>
-#include <mutex>
 #include <optional>
 #include <stdexcept>
 
 #include "pnlidar/classify/model_file.h"
-#include "pnlidar/executor.h"
 #include "pnlidar/learning/sample_files.h"
 #include "pnlidar/types/detections.h"
 #include "pnlidar/types/features.h"
 #include "pnlidar/types/samples.h"
+#include "saved_models.h"
 #include "training.h"
 
 namespace pnlidar::classifiers {
@@ -71,30 +70,9 @@ struct Shared {
   std::shared_ptr<const ClassifierBackend> backend;
   classify::Balance balance = classify::Balance::Subsample;
   bool deterministic = true;
-  std::filesystem::path models_dir;  // empty: models are not written
   Logger log;
   std::atomic<std::uint64_t> newest_order{0};
-  std::mutex save_mutex;
-  std::uint64_t latest_saved = 0;
-
-  // round_<k>.json, then latest.json unless a later submission already wrote it. Returns
-  // an error message, empty on success: a model that cannot be written is still used.
-  std::string save(const ScaledModel& model, std::uint64_t order) {
-    if (models_dir.empty()) return {};
-    try {
-      const std::string text = model.file_json().dump() + "\n";
-      write_file_atomically(models_dir / ("round_" + std::to_string(model.round) + ".json"), text);
-      std::lock_guard lock(save_mutex);
-      if (order >= latest_saved) {
-        write_file_atomically(models_dir / "latest.json", text);
-        latest_saved = order;
-      }
-      return {};
-    } catch (const std::exception& e) {
-      log.warn("model of round {} not saved: {}", model.round, e.what());
-      return e.what();
-    }
-  }
+  ModelSaver saver;
 };
 
 std::string signature_clash(const std::string& what, const std::string& has, const std::string& features) {
@@ -129,6 +107,9 @@ struct ClassifierStage::State {
 
   nlohmann::json rounds = nlohmann::json::array();
   nlohmann::json failures = nlohmann::json::array();
+  // Resumed: the round of the model read back; sets of no later round are not trained again.
+  std::optional<std::int64_t> resumed_round;
+  nlohmann::json skipped_rounds = nlohmann::json::array();
   std::uint64_t frames = 0, frames_without_model = 0;
 
   void use(std::shared_ptr<const ScaledModel> m, std::string from) {
@@ -208,6 +189,12 @@ struct ClassifierStage::State {
     if (set->signature != signature || set->dimension != dimension)
       throw std::runtime_error(signature_clash("training set round " + std::to_string(set->round), set->signature,
                                                signature));
+    if (resumed_round && std::int64_t(set->round) <= *resumed_round) {
+      skipped_rounds.push_back(set->round);
+      shared->log.info("training set round {} is not trained: the resumed model is of round {}", set->round,
+                       *resumed_round);
+      return;
+    }
     Job job;
     job.round = std::int64_t(set->round);
     job.order = next_order++;
@@ -227,7 +214,7 @@ struct ClassifierStage::State {
                                set->values, set->labels};
             TrainingResult t = train_model(*sh->backend, src, sh->balance, round_seed, std::int64_t(set->round), stop);
             result->record = round_record(*t.model, t.train_ms);
-            if (std::string err = sh->save(*t.model, order); !err.empty()) result->record["save_error"] = err;
+            if (std::string err = sh->saver.save(*t.model, order); !err.empty()) result->record["save_error"] = err;
             result->model = std::move(t.model);
           } catch (const std::exception& e) {
             result->error = e.what();
@@ -264,7 +251,7 @@ void ClassifierStage::open(StageContext& ctx, const Params& p) {
   s.shared->deterministic = s.deterministic;
   s.shared->log = ctx.log();
   if (p.get<bool>("save_models") && !ctx.output_dir().empty())
-    s.shared->models_dir = ctx.output_dir() / "models" / ctx.name();
+    s.shared->saver.open(ctx.output_dir() / "models" / ctx.name(), ctx.log());
 
   const nlohmann::json& described = ctx.input_description("features");
   if (described.is_object() && described.contains("signature") && described["signature"].is_string()) {
@@ -273,28 +260,42 @@ void ClassifierStage::open(StageContext& ctx, const Params& p) {
     s.announced = true;
   }
 
-  auto check_announced = [&](const std::string& param, const std::string& what, const std::string& has,
-                             std::uint32_t dim) {
-    if (!s.announced) return;  // checked against the first FeatureMatrix instead
-    if (has != s.signature)
-      throw ParamError(param, signature_clash(what, has, s.signature) + " (as its producer announced)");
+  // Why a model or samples of `has` (dimension `dim`) cannot serve the announced features; empty if they can.
+  auto announced_clash = [&](const std::string& what, const std::string& has, std::uint32_t dim) -> std::string {
+    if (!s.announced) return {};  // checked against the first FeatureMatrix instead
+    if (has != s.signature) return signature_clash(what, has, s.signature) + " (as its producer announced)";
     if (s.dimension != 0 && dim != s.dimension)
-      throw ParamError(param, what + " has dimension " + std::to_string(dim) + ", but input 'features' has " +
-                                  std::to_string(s.dimension));
+      return what + " has dimension " + std::to_string(dim) + ", but input 'features' has " + std::to_string(s.dimension);
+    return {};
   };
 
-  const std::string family(s.backend->family());
-  if (const std::string file = p.get<std::string>("model"); !file.empty()) {
+  if (!ctx.resuming()) s.shared->saver.remove_earlier_models();
+  const std::filesystem::path latest = s.shared->saver.latest_path();
+  if (ctx.resuming() && s.shared->saver.enabled() && std::filesystem::exists(latest)) {
+    // The newest model the earlier run saved replaces what `model` or `training_samples` would give.
+    const std::string what = "the model to resume from, " + latest.string();
     std::shared_ptr<ScaledModel> m;
     try {
-      classify::ParsedModelFile parsed = classify::read_model_file(file, family);
-      m = s.backend->load(parsed.payload, file, parsed.header.dimension);
-      m->set_header(parsed.header);
+      m = load_model_file(*s.backend, latest);
+    } catch (const std::exception& e) {
+      throw std::runtime_error("resuming: " + std::string(e.what()));
+    }
+    if (std::string clash = announced_clash(what, m->signature, m->dimension); !clash.empty())
+      throw std::runtime_error(clash);
+    s.resumed_round = m->round;
+    s.initial_source = "resumed:" + latest.string();
+    s.shared->log.info("resumed from the model of round {} ({})", m->round, latest.string());
+    s.use(m, s.initial_source);
+  } else if (const std::string file = p.get<std::string>("model"); !file.empty()) {
+    std::shared_ptr<ScaledModel> m;
+    try {
+      m = load_model_file(*s.backend, file);
     } catch (const std::exception& e) {
       throw ParamError("model", e.what());
     }
-    check_announced("model", "model file '" + file + "'", m->signature, m->dimension);
-    s.shared->save(*m, 0);
+    if (std::string clash = announced_clash("model file '" + file + "'", m->signature, m->dimension); !clash.empty())
+      throw ParamError("model", clash);
+    s.shared->saver.save(*m, 0);
     s.initial_source = "file:" + file;
     s.use(m, s.initial_source);
   } else if (const std::string file = p.get<std::string>("training_samples"); !file.empty()) {
@@ -302,7 +303,9 @@ void ClassifierStage::open(StageContext& ctx, const Params& p) {
     try {
       const sample_files::SampleTable samples = sample_files::read(file);
       const sample_files::Sidecar& about = samples.about;
-      check_announced("training_samples", "training samples '" + file + "'", about.signature, about.dimension);
+      if (std::string clash = announced_clash("training samples '" + file + "'", about.signature, about.dimension);
+          !clash.empty())
+        throw ParamError("training_samples", clash);
       TrainingSource src{"training samples '" + file + "'", about.signature, about.dimension, samples.values,
                          samples.labels};
       t = train_model(*s.backend, src, s.shared->balance, classify::mix_seed(s.seed, 0), 0, {});
@@ -311,7 +314,7 @@ void ClassifierStage::open(StageContext& ctx, const Params& p) {
     } catch (const std::exception& e) {
       throw ParamError("training_samples", e.what());
     }
-    s.shared->save(*t.model, 0);
+    s.shared->saver.save(*t.model, 0);
     nlohmann::json record = round_record(*t.model, t.train_ms);
     record["used_from_frame"] = 0;
     s.rounds.push_back(std::move(record));
@@ -379,7 +382,9 @@ nlohmann::json ClassifierStage::metrics() const {
           {"rounds", s.rounds},
           {"failed", s.failures},
           {"frames", s.frames},
-          {"frames_without_model", s.frames_without_model}};
+          {"frames_without_model", s.frames_without_model},
+          {"resumed_from_round", s.resumed_round ? nlohmann::json(*s.resumed_round) : nlohmann::json(nullptr)},
+          {"skipped_rounds", s.skipped_rounds}};
 }
 
 }  // namespace pnlidar::classifiers

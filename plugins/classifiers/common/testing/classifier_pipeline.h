@@ -25,6 +25,7 @@ struct PipelineOptions {
   bool deterministic = true;
   int workers = 1;
   std::filesystem::path output_dir;
+  bool resume = false;  // continue the run in output_dir (`run --resume`)
   std::string extra_stages;  // more "  - name: ..." entries, appended
 };
 
@@ -53,6 +54,7 @@ class ClassifierPipeline {
     load.plugin_paths = o.plugins;
     ExecutorOptions run;
     run.output_dir = o.output_dir;
+    run.resume = o.resume;
     executor_ = std::make_unique<Executor>(load_pipeline_text(yaml, "test.yaml", load, registry_), run);
   }
 

@@ -301,6 +301,77 @@ TEST(ClassifierStage, ModelAndTrainingSamplesTogetherFailValidation) {
   EXPECT_NE(m.find("not both"), std::string::npos) << m;
 }
 
+// Runs a pipeline to its end and returns the model round of every frame and the metrics.
+std::pair<std::vector<std::int64_t>, nlohmann::json> run_to_end(const PipelineOptions& o) {
+  ClassifierPipeline p(o);
+  auto rounds = rounds_per_frame(p);
+  p.executor().close();
+  return {rounds, p.executor().metrics()["classify"]};
+}
+
+TEST(ClassifierStage, AResumedRunStartsFromTheLatestModelAndTrainsOnlyLaterRounds) {
+  ScratchDir dir;
+  PipelineOptions first = centroid("{frames: 8, publish_at: [1, 3]}");
+  first.output_dir = dir.path();
+  run_to_end(first);
+  const auto models = dir.path() / "models" / "classify";
+  const std::string round1 = pnlidar::testing::read_text(models / "round_1.json");
+
+  // The learner's rounds 0 and 1 again (as a learner that does not resume would give them), then 2.
+  PipelineOptions again = centroid("{frames: 8, publish_at: [1, 3, 5]}");
+  again.output_dir = dir.path();
+  again.resume = true;
+  const auto [rounds, m] = run_to_end(again);
+  // A model from the first frame: no frame goes without one after a resume.
+  EXPECT_EQ(rounds, (std::vector<std::int64_t>{1, 1, 1, 1, 1, 1, 1, 2}));
+  EXPECT_EQ(m["resumed_from_round"], 1);
+  EXPECT_EQ(m["skipped_rounds"], nlohmann::json::parse("[0, 1]"));
+  EXPECT_EQ(m["frames_without_model"], 0);
+  EXPECT_EQ(m["rounds_trained"], 1);
+  EXPECT_EQ(m["rounds"][0]["round"], 2);
+  EXPECT_EQ(pnlidar::testing::read_text(models / "round_1.json"), round1);  // left as it was
+  EXPECT_EQ(pnlidar::testing::read_text(models / "latest.json"), pnlidar::testing::read_text(models / "round_2.json"));
+
+  // Without --resume the same folder starts afresh: the earlier models are gone, none is used.
+  PipelineOptions fresh = centroid("{frames: 3}");
+  fresh.output_dir = dir.path();
+  const auto [fresh_rounds, fm] = run_to_end(fresh);
+  EXPECT_EQ(fresh_rounds, std::vector<std::int64_t>(3, -1));
+  EXPECT_TRUE(fm["resumed_from_round"].is_null());
+  EXPECT_FALSE(std::filesystem::exists(models / "latest.json"));
+  EXPECT_FALSE(std::filesystem::exists(models / "round_1.json"));
+}
+
+TEST(ClassifierStage, ResumingWithoutASavedModelOpensAsUsualAndABadOneIsRefused) {
+  ScratchDir dir;
+  PipelineOptions o = centroid("{frames: 4, publish_at: [0]}");
+  o.output_dir = dir.path();
+  o.resume = true;
+  const auto [rounds, m] = run_to_end(o);  // nothing saved before: an ordinary first run
+  EXPECT_EQ(rounds, (std::vector<std::int64_t>{-1, -1, 0, 0}));
+  EXPECT_TRUE(m["resumed_from_round"].is_null());
+
+  const auto latest = dir.path() / "models" / "classify" / "latest.json";
+  auto saved = nlohmann::json::parse(pnlidar::testing::read_text(latest));
+  saved["family"] = "svm";
+  dir.write("models/classify/latest.json", saved.dump());
+  std::string refused = error_of([&] { ClassifierPipeline(o).executor().open(); });
+  EXPECT_NE(refused.find("resuming: "), std::string::npos) << refused;
+  EXPECT_NE(refused.find(latest.string()), std::string::npos) << refused;
+  EXPECT_NE(refused.find("use classifiers.svm"), std::string::npos) << refused;
+  dir.write("models/classify/latest.json", R"({"format": "pnlidar.model/v1", )");  // cut short
+  refused = error_of([&] { ClassifierPipeline(o).executor().open(); });
+  EXPECT_NE(refused.find(latest.string()), std::string::npos) << refused;
+  // A model of other features is refused before any frame, as a `model` file would be.
+  saved["family"] = "test_centroid";
+  saved["signature"] = "other.features/2";
+  dir.write("models/classify/latest.json", saved.dump());
+  refused = error_of([&] { ClassifierPipeline(o).executor().open(); });
+  EXPECT_NE(refused.find("the model to resume from, " + latest.string() + " was made for features 'other.features/2'"),
+            std::string::npos)
+      << refused;
+}
+
 TEST(ClassifierStage, ResetReturnsToTheModelItOpenedWith) {
   ClassifierPipeline p(centroid("{frames: 8, publish_at: [0]}"));
   for (int i = 0; i < 3; ++i) p.next();

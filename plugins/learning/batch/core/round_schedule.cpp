@@ -1,11 +1,30 @@
 #include "round_schedule.h"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace pnlidar::learning {
 
 void RoundSchedule::arrived(std::int8_t label) {
   if (collecting()) ++arrived_[label > 0 ? 1 : 0];
+}
+
+RoundSchedule RoundSchedule::resumed(const RoundRules& rules, std::uint64_t positives, std::uint64_t negatives,
+                                     std::uint64_t rounds_done, std::uint64_t used_per_class) {
+  if (used_per_class > std::min(positives, negatives))
+    throw std::invalid_argument("the last round used " + std::to_string(used_per_class) +
+                                " samples of each class, but only " + std::to_string(positives) + " positives and " +
+                                std::to_string(negatives) + " negatives arrived");
+  if ((rounds_done == 0) != (used_per_class == 0))
+    throw std::invalid_argument(std::to_string(rounds_done) + " rounds given out cannot have used " +
+                                std::to_string(used_per_class) + " samples of each class");
+  RoundSchedule s(rules);
+  s.arrived_[1] = positives;
+  s.arrived_[0] = negatives;
+  s.next_round_ = rounds_done;
+  s.used_ = used_per_class;
+  return s;
 }
 
 std::optional<Round> RoundSchedule::next() {

@@ -27,6 +27,11 @@ struct Round {
 class RoundSchedule {
  public:
   explicit RoundSchedule(const RoundRules& rules = {}) : rules_(rules) {}
+  // Continues the schedule of an earlier run from what it recorded: `positives` and `negatives`
+  // arrived, `rounds_done` rounds given out, the last of them with `used_per_class` of each class.
+  // Throws std::invalid_argument when no schedule could have reached that state.
+  static RoundSchedule resumed(const RoundRules& rules, std::uint64_t positives, std::uint64_t negatives,
+                               std::uint64_t rounds_done, std::uint64_t used_per_class);
 
   // False once the last round was given out: nothing more is collected.
   bool collecting() const { return next_round_ < rules_.max_rounds; }

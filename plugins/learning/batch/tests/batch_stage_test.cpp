@@ -7,67 +7,13 @@
 #include <cmath>
 #include <fstream>
 
-#include "pnlidar/executor.h"
+#include "learner_harness.h"
 #include "pnlidar/learning/sample_files.h"
-#include "pnlidar/pipeline.h"
-#include "pnlidar/registry.h"
 #include "pnlidar/testing/scratch_dir.h"
 #include "pnlidar/testing/stage_harness.h"
-#include "pnlidar/types/samples.h"
 
 namespace pnlidar {
 namespace {
-
-// Rows [sequence, k] labelled as given, from expert `expert`.
-std::shared_ptr<SampleBatch> batch(std::uint64_t seq, const std::vector<std::int8_t>& labels,
-                                   const std::string& signature = "test/1:a,b") {
-  auto b = std::make_shared<SampleBatch>();
-  b->header.sequence = seq;
-  b->signature = signature;
-  b->dimension = 2;
-  for (std::size_t k = 0; k < labels.size(); ++k) {
-    b->values.push_back(float(seq));
-    b->values.push_back(float(k));
-    b->labels.push_back(labels[k]);
-    b->origins.push_back({seq, std::int32_t(k), -1, "hand"});
-  }
-  return b;
-}
-
-using Inputs = std::vector<std::pair<std::string, Packet>>;
-
-// The learner fed from graph inputs, and the probe that shows what it published (one frame later,
-// when a published value becomes visible).
-struct Learner {
-  StageRegistry registry;
-  std::unique_ptr<Executor> executor;
-
-  explicit Learner(const std::string& params, const std::filesystem::path& output = {}) {
-    LoadOptions options;
-    options.plugin_paths = {PNLIDAR_BATCH_FIXTURE_DIR};
-    ValidatedPipeline vp = load_pipeline_text(
-        "schema: pnlidar.pipeline/v1\nname: t\ninputs: [initial, positive, negative]\nstages:\n"
-        "  - {name: learner, type: learning.batch, inputs: {initial: initial, positive: positive, negative: "
-        "negative},\n"
-        "     params: {" +
-            params +
-            "}}\n"
-            "  - {name: probe, type: fixture.training_set_probe}\n",
-        "t.yaml", options, registry);
-    ExecutorOptions eo;
-    eo.output_dir = output;
-    executor = std::make_unique<Executor>(std::move(vp), eo);
-  }
-  // One frame; the training set that became visible in it, if any.
-  std::shared_ptr<const TrainingSet> tick(const Inputs& inputs = {}) {
-    executor->tick(inputs);
-    return payload_cast<TrainingSet>(executor->stream("probe.set"));
-  }
-  nlohmann::json metrics() {
-    executor->close();
-    return executor->metrics()["learner"];
-  }
-};
 
 TEST(BatchLearner, PublishesRoundZeroAtTheInitialQuotaThenARoundPerRoundQuota) {
   Learner l("initial_positives: 2, initial_negatives: 2, round_positives: 3, round_negatives: 3");
@@ -157,6 +103,10 @@ TEST(BatchLearner, RecordsEverySampleAndEveryRoundInItsOutputFolder) {
   EXPECT_EQ(table.values[10], 3.0f);
   EXPECT_EQ(nlohmann::json::parse(testing::read_text(dir / "samples/learner_rounds.json")), m["rounds"]);
   EXPECT_EQ(m["rounds"].size(), 1u);
+  // Line for line, where each sample came from: the frame and input it arrived on, then its origin.
+  EXPECT_EQ(testing::read_text(dir / "samples/learner.origins.csv"),
+            "frame,port,sequence,cluster,track,expert\n1,initial,1,0,-1,hand\n1,initial,1,1,-1,hand\n"
+            "1,initial,1,2,-1,hand\n1,initial,1,3,-1,hand\n2,negative,2,0,-1,hand\n3,positive,3,0,-1,hand\n");
 }
 
 // Writes a seed file of `positives` and `negatives` rows of dimension 2.

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
 #include <vector>
 
 namespace pnlidar::learning {
@@ -69,6 +70,29 @@ TEST(RoundSchedule, OneRoundOnlyWhenMaxRoundsIsOne) {
   EXPECT_FALSE(s.collecting());
   arrive(s, 500, 500);
   EXPECT_FALSE(s.next());
+}
+
+TEST(RoundSchedule, AResumedScheduleContinuesWhereTheEarlierRunStopped) {
+  RoundSchedule first({2, 2, 3, 3, 5});
+  arrive(first, 4, 2);
+  ASSERT_EQ(first.next()->per_class, 2u);
+  arrive(first, 1, 2);  // 5 positives, 4 negatives: round 1 needs 3 new of each, has 3 and 2
+  RoundSchedule again = RoundSchedule::resumed({2, 2, 3, 3, 5}, 5, 4, 1, 2);
+  EXPECT_FALSE(again.next());
+  EXPECT_EQ(again.rounds_done(), 1u);
+  arrive(first, 0, 1);
+  arrive(again, 0, 1);
+  const auto a = first.next(), b = again.next();
+  ASSERT_TRUE(a && b);
+  EXPECT_EQ(b->number, a->number);
+  EXPECT_EQ(b->per_class, a->per_class);
+  EXPECT_EQ(b->per_class, 5u);
+  // A state no schedule can reach is refused.
+  EXPECT_THROW(RoundSchedule::resumed({}, 5, 4, 1, 6), std::invalid_argument);
+  EXPECT_THROW(RoundSchedule::resumed({}, 5, 4, 0, 3), std::invalid_argument);
+  EXPECT_THROW(RoundSchedule::resumed({}, 5, 4, 2, 0), std::invalid_argument);
+  // Past the last round nothing more is collected.
+  EXPECT_FALSE(RoundSchedule::resumed({1, 1, 1, 1, 2}, 3, 3, 2, 3).collecting());
 }
 
 TEST(BalancedRows, TakesTheOldestOfEachClassInArrivalOrder) {

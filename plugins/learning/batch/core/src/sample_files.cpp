@@ -2,24 +2,17 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
-#include <iterator>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+
+#include "text_lines.h"
 
 namespace pnlidar::sample_files {
 
 namespace {
 
-std::string read_text(const std::filesystem::path& p, const char* what) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw std::runtime_error(p.string() + ": cannot open the " + what);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-[[noreturn]] void bad_line(const std::string& where, std::size_t line, const std::string& message) {
-  throw std::runtime_error(where + ":" + std::to_string(line) + ": " + message);
-}
+using detail::bad_line;
+using detail::read_text;
 
 std::string_view next_token(std::string_view& rest) {
   const std::size_t start = rest.find_first_not_of(" \t");
@@ -77,18 +70,14 @@ std::string rows_text(const SampleTable& table) {
   return out;
 }
 
-SampleTable parse_rows(std::string_view text, const Sidecar& about, const std::string& where) {
+SampleTable parse_rows(std::string_view text, const Sidecar& about, const std::string& where,
+                       const ReadOptions& options, TornTail* torn) {
   SampleTable t;
   t.about = about;
-  std::size_t line_no = 0;
-  while (!text.empty()) {
-    const std::size_t eol = std::min(text.find('\n'), text.size());
-    std::string_view rest = text.substr(0, eol);
-    text.remove_prefix(std::min(eol + 1, text.size()));
-    ++line_no;
-    if (!rest.empty() && rest.back() == '\r') rest.remove_suffix(1);
+  detail::cut_torn_tail(text, options, torn);
+  detail::for_each_line(text, [&](std::size_t line_no, std::string_view rest) {
     const std::string_view label = next_token(rest);
-    if (label.empty()) continue;
+    if (label.empty()) return;
     if (label == "+1" || label == "1")
       t.labels.push_back(1);
     else if (label == "-1")
@@ -123,14 +112,14 @@ SampleTable parse_rows(std::string_view text, const Sidecar& about, const std::s
                      " is not a finite number");
       row[index - 1] = v;
     }
-  }
+  });
   return t;
 }
 
-SampleTable read(const std::filesystem::path& file) {
+SampleTable read(const std::filesystem::path& file, const ReadOptions& options, TornTail* torn) {
   const auto side = sidecar_path(file);
   const Sidecar about = parse_sidecar(read_text(side, "sidecar (it says which features the rows are)"), side.string());
-  return parse_rows(read_text(file, "sample file"), about, file.string());
+  return parse_rows(read_text(file, "sample file"), about, file.string(), options, torn);
 }
 
 }  // namespace pnlidar::sample_files

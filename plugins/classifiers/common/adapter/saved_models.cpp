@@ -1,0 +1,44 @@
+#include "saved_models.h"
+
+#include <regex>
+
+#include "pnlidar/classify/model_file.h"
+#include "pnlidar/executor.h"
+
+namespace pnlidar::classifiers {
+
+std::shared_ptr<ScaledModel> load_model_file(const ClassifierBackend& backend, const std::filesystem::path& file) {
+  classify::ParsedModelFile parsed = classify::read_model_file(file, backend.family());
+  std::shared_ptr<ScaledModel> m = backend.load(parsed.payload, file.string(), parsed.header.dimension);
+  m->set_header(parsed.header);
+  return m;
+}
+
+std::string ModelSaver::save(const ScaledModel& model, std::uint64_t order) {
+  if (!enabled()) return {};
+  try {
+    const std::string text = model.file_json().dump() + "\n";
+    // The round's own file first: latest.json never names a model that has no round file.
+    write_file_atomically(dir_ / ("round_" + std::to_string(model.round) + ".json"), text);
+    std::lock_guard lock(mutex_);
+    if (order >= latest_order_) {
+      write_file_atomically(latest_path(), text);
+      latest_order_ = order;
+    }
+    return {};
+  } catch (const std::exception& e) {
+    log_.warn("model of round {} not saved: {}", model.round, e.what());
+    return e.what();
+  }
+}
+
+void ModelSaver::remove_earlier_models() const {
+  std::error_code ec;
+  if (!enabled() || !std::filesystem::is_directory(dir_, ec)) return;
+  static const std::regex saved(R"(round_-?\d+\.json|latest\.json)");
+  for (const auto& entry : std::filesystem::directory_iterator(dir_, ec))
+    if (entry.is_regular_file(ec) && std::regex_match(entry.path().filename().string(), saved))
+      std::filesystem::remove(entry.path(), ec);
+}
+
+}  // namespace pnlidar::classifiers

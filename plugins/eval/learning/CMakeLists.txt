@@ -1,0 +1,32 @@
+# eval.learning: online learning analysed per round (paper Sec. 7.2-7.3: Table 5, Fig. 15).
+
+# Framework-free core: true labels and their history, the stability analysis, the held-out set
+# (scored with eval.classification's core, pnlidar::classification_score).
+add_library(pnlidar_learning_eval_core STATIC
+  core/stability.cpp core/cluster_truth.cpp core/round_tally.cpp core/held_out_set.cpp)
+target_include_directories(pnlidar_learning_eval_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core")
+target_link_libraries(pnlidar_learning_eval_core PUBLIC pnlidar::classification_score)
+target_compile_features(pnlidar_learning_eval_core PUBLIC cxx_std_20)
+target_compile_options(pnlidar_learning_eval_core PRIVATE -Wall -Wextra)
+set_target_properties(pnlidar_learning_eval_core PROPERTIES POSITION_INDEPENDENT_CODE ON
+                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+pnlidar_add_plugin(eval_learning SOURCES learning_stage.cpp learning_contract.cpp learning_report.cpp
+                   LIBRARIES pnlidar_learning_eval_core)
+
+if(PNLIDAR_BUILD_TESTS)
+  add_executable(learning_eval_core_test
+    tests/stability_test.cpp tests/cluster_truth_test.cpp tests/held_out_set_test.cpp)
+  target_link_libraries(learning_eval_core_test PRIVATE pnlidar_learning_eval_core GTest::gtest_main)
+  gtest_discover_tests(learning_eval_core_test DISCOVERY_TIMEOUT 60)
+
+  # A test-only stage that publishes whatever arrives on its inputs (a model made in the test, a
+  # training set) on the model and training_set resources; built next to the test, never installed.
+  set(_learning_fixture_dir "${CMAKE_CURRENT_BINARY_DIR}/fixture_plugins")
+  pnlidar_add_plugin(eval_learning_fixture SOURCES tests/fixture/resource_relay.cpp
+                     OUTPUT_DIRECTORY "${_learning_fixture_dir}" NO_INSTALL)
+  pnlidar_add_plugin_test(learning_eval_stage_test PLUGIN eval_learning
+                          SOURCES tests/learning_rounds_test.cpp tests/learning_held_out_test.cpp)
+  add_dependencies(learning_eval_stage_test pnlidar_eval_learning_fixture)
+  target_compile_definitions(learning_eval_stage_test PRIVATE PNLIDAR_LEARNING_FIXTURE_DIR="${_learning_fixture_dir}")
+endif()

@@ -1,0 +1,51 @@
+#pragma once
+
+// What eval.learning keeps per training round, and how it is written into metrics.json and
+// the PR-curve files. Plain data and JSON; no stage code.
+
+#include <cstdint>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "held_out_set.h"
+#include "round_tally.h"
+
+namespace pnlidar::eval {
+
+// The round's model scored on the held-out frames.
+struct ModelScore {
+  HeldOutSet::Score score;
+  std::uint64_t frames = 0;  // held-out frames it was scored on
+  bool complete = true;      // false: scored at close on a test set that never completed
+  double ms = 0;             // prediction and scoring time
+};
+
+// What the round's model says about itself.
+struct ModelFacts {
+  std::string family;
+  std::uint64_t positives = 0, negatives = 0;  // rows it was trained on (after balancing)
+};
+
+// The round's training set (learning.batch): every sample collected so far.
+struct TrainingFacts {
+  std::uint64_t positives = 0, negatives = 0, sequence = 0;
+};
+
+struct RoundRecord {
+  RoundTally tally;
+  std::optional<ModelScore> test;
+  std::optional<ModelFacts> model;
+  std::optional<TrainingFacts> training;
+};
+
+// One entry of "rounds" (round -1: the frames classified before any model).
+// `corrections_only`: the recalls count only the samples that corrected the classifier.
+nlohmann::json round_json(std::int64_t round, const RoundRecord& r, bool corrections_only);
+// The experts' rates and the eigenvalues of eq. (14) from a tally: for rounds and totals.
+nlohmann::json stability_json(const RoundTally& t, bool corrections_only);
+// "recall,precision,threshold" and one row per point of the curve.
+std::string pr_csv(const PrCurve& curve);
+
+}  // namespace pnlidar::eval

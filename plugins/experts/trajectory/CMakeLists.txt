@@ -1,0 +1,20 @@
+# experts.p, experts.n, experts.random: samples from tracked trajectories.
+add_library(pnlidar_trajectory_expert_core STATIC core/trajectory_rules.cpp core/trajectory_expert.cpp)
+target_include_directories(pnlidar_trajectory_expert_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_features(pnlidar_trajectory_expert_core PUBLIC cxx_std_20)
+set_target_properties(pnlidar_trajectory_expert_core PROPERTIES POSITION_INDEPENDENT_CODE ON
+                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+pnlidar_add_plugin(experts_trajectory
+  SOURCES plugin.cpp expert_stages.cpp random_stage.cpp stage_support.cpp
+  LIBRARIES pnlidar_trajectory_expert_core)
+
+if(PNLIDAR_BUILD_TESTS)
+  add_executable(trajectory_expert_core_test tests/trajectory_rules_test.cpp tests/trajectory_expert_test.cpp
+                 tests/random_pick_test.cpp)
+  target_link_libraries(trajectory_expert_core_test PRIVATE pnlidar_trajectory_expert_core GTest::gtest_main)
+  gtest_discover_tests(trajectory_expert_core_test DISCOVERY_TIMEOUT 60)
+
+  pnlidar_add_plugin_test(trajectory_expert_stage_test PLUGIN experts_trajectory
+                          SOURCES tests/expert_stage_test.cpp tests/random_stage_test.cpp)
+endif()

@@ -1,0 +1,124 @@
+#include "trajectory_expert.h"
+
+#include <stdexcept>
+#include <type_traits>
+#include <string>
+#include <utility>
+
+namespace pnlidar::trajectory_experts {
+
+TrajectoryExpert::TrajectoryExpert(Rules rules, std::size_t max_entries)
+    : rules_(std::move(rules)), max_entries_(max_entries) {
+  if (max_entries_ < 2) throw std::invalid_argument("max_entries must be at least 2");
+  const auto problem = std::visit([](const auto& r) { return r.problem(); }, rules_);
+  if (problem) throw std::invalid_argument(*problem);
+}
+
+void TrajectoryExpert::begin_frame(std::uint32_t dimension) {
+  ++frame_;
+  dimension_ = dimension;
+  samples_.clear();
+  sample_rows_.clear();
+}
+
+void TrajectoryExpert::track(std::int64_t id, const TrackEntry* entry, std::span<const float> row, bool ended) {
+  auto it = tracks_.find(id);
+  if (it == tracks_.end()) {
+    if (!entry) return;  // nothing to remember yet
+    it = tracks_.emplace(id, Track{}).first;
+    Track& t = it->second;
+    if (!spare_rings_.empty()) {
+      t.ring = std::move(spare_rings_.back());
+      spare_rings_.pop_back();
+    }
+    t.ring.clear(max_entries_, dimension_);
+    ++counters_.tracks;
+  }
+  Track& t = it->second;
+  t.seen_frame = frame_;
+  t.ended = t.ended || ended;
+  if (!entry || (!t.ring.empty() && entry->sequence <= t.ring.back().sequence)) return;
+  if (row.size() != t.ring.dimension())
+    throw std::invalid_argument("track " + std::to_string(id) + ": a feature row of " + std::to_string(row.size()) +
+                                " values, but the track's rows have " + std::to_string(t.ring.dimension()));
+  TrackEntry e = *entry;
+  e.emitted = false;
+  if (t.ring.push(e, row)) ++counters_.dropped_entries;
+  t.ever_human = t.ever_human || e.human;
+  t.added = true;
+}
+
+void TrajectoryExpert::end_frame() {
+  for (auto it = tracks_.begin(); it != tracks_.end();) {
+    Track& t = it->second;
+    // A verdict depends only on the entries, so it can change only when one was added.
+    if (t.added) judge(it->first, t);
+    t.added = false;
+    if (t.ended || t.seen_frame != frame_) {
+      spare_rings_.push_back(std::move(t.ring));
+      it = tracks_.erase(it);  // erase returns the next element: none is skipped
+    } else {
+      ++it;
+    }
+  }
+}
+
+void TrajectoryExpert::judge(std::int64_t id, Track& t) {
+  const Verdict v = std::visit(
+      [&](const auto& r) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(r)>, PositiveRules>)
+          return judge_positive(t.ring, t.ever_human, r);
+        else
+          return judge_negative(t.ring, r);
+      },
+      rules_);
+  t.accepted_now = v.accepted;
+  if (!v.judged) return;
+  ++counters_.judgements;
+  if (!t.judged) ++counters_.trajectories_judged;
+  t.judged = true;
+  counters_.failed_path += (v.failures & kPath) != 0;
+  counters_.failed_speed += (v.failures & kSpeed) != 0;
+  counters_.failed_variance += (v.failures & kVariance) != 0;
+  counters_.failed_never_human += (v.failures & kNeverHuman) != 0;
+  if (!v.accepted) return;
+  ++counters_.accepted_judgements;
+  if (!t.accepted_once) ++counters_.trajectories_accepted;
+  t.accepted_once = true;
+  const std::size_t end = v.stats.first + v.stats.entries;
+  for (std::size_t i = v.stats.first; i < end; ++i) {
+    const TrackEntry& e = t.ring[i];
+    const bool take = std::visit(
+        [&](const auto& r) {
+          if constexpr (std::is_same_v<std::decay_t<decltype(r)>, PositiveRules>)
+            return positive_sample(e, r);
+          else
+            return negative_sample(e);
+        },
+        rules_);
+    if (take) emit(id, t, i);
+  }
+}
+
+void TrajectoryExpert::emit(std::int64_t id, Track& t, std::size_t i) {
+  TrackEntry& e = t.ring[i];
+  e.emitted = true;
+  samples_.push_back({id, e.sequence, e.cluster});
+  const auto row = t.ring.row(i);
+  sample_rows_.insert(sample_rows_.end(), row.begin(), row.end());
+  ++counters_.samples;
+}
+
+bool TrajectoryExpert::accepted_now(std::int64_t id) const {
+  const auto it = tracks_.find(id);
+  return it != tracks_.end() && it->second.accepted_now;
+}
+
+void TrajectoryExpert::reset() {
+  for (auto& [id, t] : tracks_) spare_rings_.push_back(std::move(t.ring));
+  tracks_.clear();
+  samples_.clear();
+  sample_rows_.clear();
+}
+
+}  // namespace pnlidar::trajectory_experts

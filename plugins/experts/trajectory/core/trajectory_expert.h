@@ -1,0 +1,88 @@
+#pragma once
+
+// One expert's memory of the tracks: per live track id, the buffered entries; each frame, the
+// tracks that got a new entry are judged and the clusters of accepted stretches come out as
+// samples, each cluster at most once. Framework-free.
+
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <span>
+#include <variant>
+#include <vector>
+
+#include "entry_ring.h"
+#include "trajectory_rules.h"
+
+namespace pnlidar::trajectory_experts {
+
+struct ExpertSample {
+  std::int64_t track = -1;
+  std::uint64_t sequence = 0;  // frame of the cluster
+  std::int32_t cluster = -1;
+};
+
+struct ExpertCounters {
+  std::uint64_t tracks = 0;                 // track ids buffered
+  std::uint64_t trajectories_judged = 0;    // tracks judged at least once
+  std::uint64_t trajectories_accepted = 0;  // tracks accepted at least once
+  std::uint64_t judgements = 0, accepted_judgements = 0;
+  // Judgements that failed each test (one judgement may fail several).
+  std::uint64_t failed_path = 0, failed_speed = 0, failed_variance = 0, failed_never_human = 0;
+  std::uint64_t samples = 0;
+  std::uint64_t dropped_entries = 0;  // oldest entries dropped by the max_entries cap
+};
+
+class TrajectoryExpert {
+ public:
+  using Rules = std::variant<PositiveRules, NegativeRules>;
+
+  TrajectoryExpert(Rules rules, std::size_t max_entries);
+
+  // Starts a frame whose feature rows have `dimension` floats (0: no rows are kept).
+  void begin_frame(std::uint32_t dimension);
+  // A track the tracker reports this frame, live or (`ended`) deleted this frame. `entry` is the
+  // cluster that updated it this frame, or nullptr when it only coasted; an entry not newer than
+  // the track's last one is ignored. `row` has dimension() floats.
+  void track(std::int64_t id, const TrackEntry* entry, std::span<const float> row, bool ended);
+  // Judges every track that got an entry this frame and collects the samples; then forgets the
+  // tracks that ended, and those that were not reported this frame (they vanished).
+  void end_frame();
+
+  // This frame's samples, in track id order, oldest cluster first; row k is samples()[k]'s.
+  std::span<const ExpertSample> samples() const { return samples_; }
+  std::span<const float> sample_row(std::size_t k) const {
+    return {sample_rows_.data() + k * dimension_, dimension_};
+  }
+  // Whether the latest judgement of a live track accepted it (false for unknown tracks).
+  bool accepted_now(std::int64_t id) const;
+  std::size_t live_tracks() const { return tracks_.size(); }
+
+  const ExpertCounters& counters() const { return counters_; }
+  // Forgets every track (a new sequence); counters are kept.
+  void reset();
+
+ private:
+  struct Track {
+    EntryRing ring;
+    bool ever_human = false;  // some entry, kept or dropped, was classified human
+    bool judged = false, accepted_once = false, accepted_now = false;
+    bool added = false, ended = false;
+    std::uint64_t seen_frame = 0;
+  };
+
+  void judge(std::int64_t id, Track& t);
+  void emit(std::int64_t id, Track& t, std::size_t i);
+
+  Rules rules_;
+  std::size_t max_entries_;
+  std::uint32_t dimension_ = 0;
+  std::uint64_t frame_ = 0;
+  std::map<std::int64_t, Track> tracks_;  // ordered: samples come out in a fixed order
+  std::vector<EntryRing> spare_rings_;    // storage of forgotten tracks, for the next ones
+  std::vector<ExpertSample> samples_;
+  std::vector<float> sample_rows_;
+  ExpertCounters counters_;
+};
+
+}  // namespace pnlidar::trajectory_experts

@@ -1,0 +1,99 @@
+#include "trajectory_rules.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pnlidar::trajectory_experts {
+
+TrajectoryStats trajectory_stats(const EntryRing& ring, std::size_t first, std::size_t count) {
+  TrajectoryStats s;
+  s.first = first;
+  s.entries = count;
+  if (count == 0) return s;
+  double speed = 0, variance = 0;
+  for (std::size_t i = first; i < first + count; ++i) {
+    const TrackEntry& e = ring[i];
+    // The speed is the norm of the velocity (eq. 11), not the authors' |vx + vy|.
+    speed += std::hypot(e.vx, e.vy);
+    variance += e.variance();
+    if (i > first) {
+      const TrackEntry& before = ring[i - 1];
+      const double step = std::hypot(e.x - before.x, e.y - before.y);
+      s.path += step;
+      s.max_step = std::max(s.max_step, step);
+    }
+  }
+  s.duration = ring[first + count - 1].stamp - ring[first].stamp;
+  s.mean_speed = speed / double(count);
+  s.mean_variance = variance / double(count);
+  return s;
+}
+
+std::optional<std::string> PositiveRules::problem() const {
+  if (min_speed > max_speed) return "min_speed exceeds max_speed: no speed is human-like";
+  return std::nullopt;
+}
+
+std::optional<std::string> NegativeRules::problem() const {
+  if (min_entries < 2) return "min_entries must be at least 2: a path needs two entries";
+  return std::nullopt;
+}
+
+Verdict judge_positive(const EntryRing& ring, bool ever_human, const PositiveRules& rules) {
+  Verdict v;
+  if (ring.size() < 2) {
+    v.failures = kTooShort;
+    return v;
+  }
+  v.stats = trajectory_stats(ring, 0, ring.size());
+  if (v.stats.duration < rules.min_duration) {
+    v.failures = kTooShort;
+    return v;
+  }
+  v.judged = true;
+  const TrajectoryStats& s = v.stats;
+  if (s.path < rules.min_path) v.failures |= kPath;
+  if (s.mean_speed < rules.min_speed || s.mean_speed > rules.max_speed) v.failures |= kSpeed;
+  if (s.mean_variance > rules.max_variance) v.failures |= kVariance;
+  if (rules.require_human && !ever_human) v.failures |= kNeverHuman;
+  v.accepted = v.failures == 0;
+  return v;
+}
+
+Verdict judge_negative(const EntryRing& ring, const NegativeRules& rules) {
+  Verdict v;
+  // The shortest stretch of latest entries that is long enough, so that the path (which grows
+  // with every jitter of the centroid) is always measured over about the same span.
+  const std::size_t n = ring.size();
+  std::size_t count = 0;
+  for (std::size_t k = 2; k <= n; ++k) {
+    const double span = ring[n - 1].stamp - ring[n - k].stamp;
+    if (span >= rules.min_duration || k >= rules.min_entries) {
+      count = k;
+      break;
+    }
+  }
+  if (count == 0) {
+    v.failures = kTooShort;
+    if (n > 0) v.stats = trajectory_stats(ring, 0, n);
+    return v;
+  }
+  v.judged = true;
+  v.stats = trajectory_stats(ring, n - count, count);
+  const TrajectoryStats& s = v.stats;
+  if ((rules.per_step ? s.max_step : s.path) > rules.max_path) v.failures |= kPath;
+  if (s.mean_speed > rules.max_speed) v.failures |= kSpeed;
+  if (s.mean_variance > rules.max_variance) v.failures |= kVariance;
+  v.accepted = v.failures == 0;
+  return v;
+}
+
+bool positive_sample(const TrackEntry& e, const PositiveRules& rules) {
+  if (e.emitted) return false;
+  if (rules.require_human && e.human) return false;  // already right: nothing to correct
+  return !rules.per_cluster_variance || e.variance() <= rules.max_variance;
+}
+
+bool negative_sample(const TrackEntry& e) { return !e.emitted && e.human; }
+
+}  // namespace pnlidar::trajectory_experts

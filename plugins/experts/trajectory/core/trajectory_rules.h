@@ -1,0 +1,79 @@
+#pragma once
+
+// The P-N experts' tests on a stretch of a track (Yan, Duckett & Bellotto 2020, eqs. 10-13).
+// Framework-free.
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "entry_ring.h"
+
+namespace pnlidar::trajectory_experts {
+
+// What eqs. 10-13 look at, over entries [first, first + entries) of a ring.
+struct TrajectoryStats {
+  std::size_t first = 0, entries = 0;
+  double duration = 0;       // s: stamp of the last entry minus that of the first (K dt)
+  double path = 0;           // m: sum of the steps r_k between consecutive entries (eq. 10)
+  double max_step = 0;       // m: the largest single step r_k (eq. 13 bounds every r_k)
+  double mean_speed = 0;     // m/s: mean over the entries of hypot(vx, vy) (eq. 11)
+  double mean_variance = 0;  // m^2: mean over the entries of var_x + var_y (eqs. 12, 13)
+};
+
+TrajectoryStats trajectory_stats(const EntryRing& ring, std::size_t first, std::size_t count);
+
+// Why a stretch was not accepted; several may hold at once.
+enum Failure : std::uint32_t {
+  kTooShort = 1u << 0,     // duration (or entries) below the minimum
+  kPath = 1u << 1,         // path outside its bound
+  kSpeed = 1u << 2,        // mean speed outside its bounds
+  kVariance = 1u << 3,     // mean variance above its bound
+  kNeverHuman = 1u << 4,   // P-expert: no cluster of the track was classified human
+};
+
+struct Verdict {
+  bool judged = false;    // the window was long enough to be judged
+  bool accepted = false;
+  std::uint32_t failures = 0;
+  TrajectoryStats stats;
+};
+
+// P-expert (eqs. 10-12): a human-like trajectory. Judged over every buffered entry of the track.
+struct PositiveRules {
+  double min_duration = 3.0;  // s: K dt
+  double min_path = 3.0;      // m: r_min
+  double min_speed = 0.3;     // m/s: v_min
+  double max_speed = 1.4;     // m/s: v_max (the paper; the authors' code: 1.0)
+  double max_variance = 0.1;  // m^2: sigma_max^2
+  bool require_human = true;  // at least one cluster of the track classified human
+  bool per_cluster_variance = true;  // a cluster above max_variance is never a sample (Fig. 7)
+
+  std::optional<std::string> problem() const;  // a broken combination, named; nullopt when fine
+};
+
+// N-expert (eq. 13): a static object. Judged over the latest entries that span min_duration
+// or number min_entries, whichever is reached with fewer entries.
+struct NegativeRules {
+  double max_path = 0.2;       // m: r_max
+  // Eq. 13 bounds every step r_k by r_max (true, the paper); the authors' code bounds the
+  // sum of the steps instead (false), which grows with every jitter of the centroid.
+  bool per_step = true;
+  double max_speed = 0.2;      // m/s: v_max
+  double max_variance = 0.02;  // m^2: sigma_max^2
+  double min_duration = 3.0;   // s
+  std::size_t min_entries = 31;  // the authors judge a track once it has more than 30 entries
+
+  std::optional<std::string> problem() const;
+};
+
+// `ever_human`: some entry of the track, buffered now or dropped, was classified human.
+Verdict judge_positive(const EntryRing& ring, bool ever_human, const PositiveRules& rules);
+Verdict judge_negative(const EntryRing& ring, const NegativeRules& rules);
+
+// The entries of an accepted window that the expert turns into samples (not yet emitted).
+bool positive_sample(const TrackEntry& e, const PositiveRules& rules);
+bool negative_sample(const TrackEntry& e);
+
+}  // namespace pnlidar::trajectory_experts

@@ -1,0 +1,152 @@
+#include "expert_stages.h"
+
+#include <stdexcept>
+
+namespace pnlidar::plugins::trajectory {
+
+namespace {
+
+void declare_ports(Contract& c, const char* label) {
+  c.input<TrackList>("tracks", "the tracker's live tracks (TrackPoint.cluster: the cluster of this frame that "
+                               "updated it) and the histories of those it deleted this frame");
+  c.input<Detections>("detections", "the classifier's verdicts on the same frame's clusters, with their features");
+  c.output<SampleBatch>("samples", label);
+}
+
+tx::NegativeRules static_tests_from(const Params& p) {
+  tx::NegativeRules r;
+  r.max_path = p.get<double>("max_path");
+  r.per_step = p.get<std::string>("path_measure") == "step";
+  r.max_speed = p.get<double>("max_speed");
+  r.max_variance = p.get<double>("max_variance");
+  r.min_duration = p.get<double>("min_duration");
+  r.min_entries = std::size_t(p.get<std::int64_t>("min_entries"));
+  return r;
+}
+
+tx::PositiveRules positive_rules_from(const Params& p) {
+  tx::PositiveRules r = motion_tests_from(p);
+  r.require_human = p.get<bool>("require_human");
+  r.per_cluster_variance = p.get<bool>("per_cluster_variance");
+  return r;
+}
+
+}  // namespace
+
+template <>
+void PositiveExpertStage::declare(Contract& c) {
+  c.doc("P-expert (Sec. 5.2, eqs. 10-12): the clusters classified non-human on human-like trajectories become "
+        "positive samples")
+      .category(Category::Expert);
+  declare_ports(c, "positives (+1, expert \"p\"): rows of clusters of earlier or this frame; only non-empty batches");
+  declare_max_entries(c);
+  declare_motion_tests(c);
+  c.param<bool>("require_human", true)
+      .doc("a trajectory counts only if at least one of its clusters was classified human, and then only its "
+           "non-human clusters become positives; false: every cluster of a human-like trajectory does (the "
+           "paper's online learning without the experts, Sec. 7.3.2)");
+  c.param<bool>("per_cluster_variance", true)
+      .doc("a cluster whose own var_x + var_y exceeds max_variance is never a sample, even on an accepted "
+           "trajectory (Fig. 7's red-crossed sample)");
+}
+
+template <>
+void NegativeExpertStage::declare(Contract& c) {
+  const tx::NegativeRules d;
+  c.doc("N-expert (Sec. 5.2, eq. 13): the clusters classified human on static trajectories become negative samples")
+      .category(Category::Expert);
+  declare_ports(c, "negatives (-1, expert \"n\"): rows of clusters of earlier or this frame; only non-empty batches");
+  declare_max_entries(c);
+  c.param<double>("max_path", d.max_path)
+      .at_least(0)
+      .unit("m")
+      .doc("r_max of eq. 13: with path_measure step, every step r_k between consecutive judged entries is at most "
+           "this; with total, their sum is");
+  c.param("path_measure", "step").choices({"step", "total"})
+      .doc("step: eq. 13 as written (each r_k <= r_max); total: the authors' code (the sum of the steps <= r_max)");
+  c.param<double>("max_speed", d.max_speed)
+      .at_least(0)
+      .unit("m/s")
+      .doc("v_max of eq. 13: the mean of hypot(vx, vy) over the judged entries is at most this");
+  c.param<double>("max_variance", d.max_variance)
+      .above(0)
+      .unit("m^2")
+      .doc("sigma_max^2 of eq. 13: the mean of var_x + var_y over the judged entries is at most this");
+  c.param<double>("min_duration", d.min_duration)
+      .at_least(0)
+      .unit("s")
+      .doc("the judged entries are the latest ones that span at least this long (or number min_entries, "
+           "whichever needs fewer)");
+  c.param<std::int64_t>("min_entries", std::int64_t(d.min_entries))
+      .range(2, 1000000)
+      .doc("or the judged entries are the latest this many, whichever needs fewer (the authors judge a track once "
+           "it has more than 30 entries)");
+}
+
+template <>
+void PositiveExpertStage::validate(const Params& p, std::vector<ParamIssue>& issues) {
+  validate_motion_tests(p, issues);
+}
+
+template <>
+void NegativeExpertStage::validate(const Params& p, std::vector<ParamIssue>& issues) {
+  if (auto problem = static_tests_from(p).problem()) issues.push_back({"min_entries", *problem});
+}
+
+template <ExpertKind K>
+void TrajectoryExpertStage<K>::open(StageContext& ctx, const Params& p) {
+  tx::TrajectoryExpert::Rules rules;
+  if constexpr (K == ExpertKind::Positive)
+    rules = positive_rules_from(p);
+  else
+    rules = static_tests_from(p);
+  try {
+    expert_.emplace(rules, std::size_t(p.get<std::int64_t>("max_entries")));
+  } catch (const std::invalid_argument& e) {
+    throw ParamError("max_entries", e.what());
+  }
+  features_ = {};
+  features_.announce(ctx.input_description("detections"));
+  if (features_.known())
+    ctx.describe_output("samples", {{"signature", features_.signature()}, {"dimension", features_.dimension()}});
+}
+
+template <ExpertKind K>
+void TrajectoryExpertStage<K>::process(FrameContext& f) {
+  const TrackList& tracks = f.in<TrackList>("tracks");
+  const Detections& detections = f.in<Detections>("detections");
+  check_frame(tracks, detections, true);
+  features_.check(*detections.features);
+  ++frames_;
+  expert_->begin_frame(features_.dimension());
+  feed(*expert_, tracks, detections, true);
+  expert_->end_frame();
+  const auto samples = expert_->samples();
+  if (samples.empty()) return;
+  SampleBatch& batch = start_batch(f, tracks.header, features_);
+  for (std::size_t k = 0; k < samples.size(); ++k)
+    add_sample(batch, expert_->sample_row(k), kLabel, {samples[k].sequence, samples[k].cluster, samples[k].track, kExpert});
+  ++batches_;
+}
+
+template <ExpertKind K>
+void TrajectoryExpertStage<K>::reset() {
+  if (expert_) expert_->reset();
+}
+
+template <ExpertKind K>
+nlohmann::json TrajectoryExpertStage<K>::metrics() const {
+  if (!expert_) return nullptr;
+  nlohmann::json m = counters_json(expert_->counters());
+  m["kind"] = "expert";
+  m["expert"] = kExpert;
+  m["frames"] = frames_;
+  m["batches"] = batches_;
+  if constexpr (K == ExpertKind::Positive) m["failed"]["never_human"] = expert_->counters().failed_never_human;
+  return m;
+}
+
+template class TrajectoryExpertStage<ExpertKind::Positive>;
+template class TrajectoryExpertStage<ExpertKind::Negative>;
+
+}  // namespace pnlidar::plugins::trajectory

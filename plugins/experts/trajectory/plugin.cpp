@@ -1,0 +1,11 @@
+// The plugin experts_trajectory: the P-N experts and the no-expert baseline.
+
+#include "expert_stages.h"
+#include "pnlidar/plugin.h"
+#include "random_stage.h"
+
+PNLIDAR_PLUGIN(experts_trajectory, "P-N experts on tracked trajectories (Yan et al. 2020, Sec. 5.2) and random negatives") {
+  registrar.add<pnlidar::plugins::trajectory::PositiveExpertStage>("experts.p");
+  registrar.add<pnlidar::plugins::trajectory::NegativeExpertStage>("experts.n");
+  registrar.add<pnlidar::plugins::trajectory::RandomNegativesStage>("experts.random");
+}

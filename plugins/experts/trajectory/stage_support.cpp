@@ -1,0 +1,173 @@
+#include "stage_support.h"
+
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace pnlidar::plugins::trajectory {
+
+void declare_max_entries(Contract& c) {
+  c.param<std::int64_t>("max_entries", 600)
+      .range(2, 1000000)
+      .doc("observed frames buffered per track (one per cluster that updated it; coasting adds none); the "
+           "oldest go first, and the tests see only what is buffered");
+}
+
+void declare_motion_tests(Contract& c) {
+  const tx::PositiveRules d;
+  c.param<double>("min_duration", d.min_duration)
+      .at_least(0)
+      .unit("s")
+      .doc("K dt of eq. 10: the buffered entries span at least this long (last stamp minus first)");
+  c.param<double>("min_path", d.min_path)
+      .at_least(0)
+      .unit("m")
+      .doc("r_min of eq. 10: the sum of the steps between buffered entries is at least this");
+  c.param<double>("min_speed", d.min_speed)
+      .at_least(0)
+      .unit("m/s")
+      .doc("v_min of eq. 11: the mean of hypot(vx, vy) over the entries is at least this");
+  c.param<double>("max_speed", d.max_speed)
+      .above(0)
+      .unit("m/s")
+      .doc("v_max of eq. 11 (the paper's 1.4; the authors' code uses 1.0): the mean speed is at most this");
+  c.param<double>("max_variance", d.max_variance)
+      .above(0)
+      .unit("m^2")
+      .doc("sigma_max^2 of eq. 12: the mean of var_x + var_y over the entries is at most this");
+}
+
+tx::PositiveRules motion_tests_from(const Params& p) {
+  tx::PositiveRules r;
+  r.min_duration = p.get<double>("min_duration");
+  r.min_path = p.get<double>("min_path");
+  r.min_speed = p.get<double>("min_speed");
+  r.max_speed = p.get<double>("max_speed");
+  r.max_variance = p.get<double>("max_variance");
+  return r;
+}
+
+void validate_motion_tests(const Params& p, std::vector<ParamIssue>& issues) {
+  if (auto problem = motion_tests_from(p).problem()) issues.push_back({"min_speed", *problem});
+}
+
+namespace {
+
+void check_cluster(const TrackPoint& point, std::int64_t track, std::uint64_t seq, std::size_t clusters) {
+  if (point.sequence != seq || point.cluster < 0) return;
+  if (std::size_t(point.cluster) >= clusters)
+    throw std::runtime_error(
+        fmt::format("frame {}: track {} was updated by cluster {}, but the detections judge {} clusters: the "
+                    "tracker and the classifier did not read the same cluster list",
+                    seq, track, point.cluster, clusters));
+}
+
+tx::TrackEntry entry_of(const TrackPoint& p, const Detections& d) {
+  tx::TrackEntry e;
+  e.sequence = p.sequence;
+  e.stamp = p.stamp;
+  e.x = p.x, e.y = p.y, e.vx = p.vx, e.vy = p.vy;
+  e.var_x = p.var_x, e.var_y = p.var_y;
+  e.cluster = p.cluster;
+  e.probability = d.probability[std::size_t(p.cluster)];
+  e.human = d.human[std::size_t(p.cluster)] != 0;
+  return e;
+}
+
+}  // namespace
+
+void check_frame(const TrackList& tracks, const Detections& d, bool need_features) {
+  const std::uint64_t seq = tracks.header.sequence;
+  if (d.header.sequence != seq)
+    throw std::runtime_error(fmt::format("the tracks are of frame {} but the detections of frame {}: both must come "
+                                         "from the same cluster stream, frame by frame",
+                                         seq, d.header.sequence));
+  const std::size_t n = d.probability.size();
+  if (d.human.size() != n)
+    throw std::runtime_error(
+        fmt::format("frame {}: the detections have {} probabilities but {} decisions", seq, n, d.human.size()));
+  if (d.clusters && d.clusters->size() != n)
+    throw std::runtime_error(
+        fmt::format("frame {}: the detections judge {} clusters, but their cluster list has {}", seq, n,
+                    d.clusters->size()));
+  if (need_features) {
+    if (!d.features)
+      throw std::runtime_error(fmt::format("frame {}: the detections carry no feature matrix: samples need the rows", seq));
+    const FeatureMatrix& fm = *d.features;
+    if (fm.header.sequence != seq || fm.rows() != n || fm.values.size() != fm.rows() * fm.dimension)
+      throw std::runtime_error(fmt::format(
+          "frame {}: the detections' features (frame {}, {} values of dimension {}) are not one row per each of "
+          "its {} clusters",
+          seq, fm.header.sequence, fm.values.size(), fm.dimension, n));
+  }
+  for (const TrackState& t : tracks.tracks) check_cluster(t.now, t.id, seq, n);
+  for (const TrackHistory& h : tracks.ended)
+    for (auto it = h.points.rbegin(); it != h.points.rend() && it->sequence >= seq; ++it)
+      check_cluster(*it, h.id, seq, n);
+}
+
+void feed(tx::TrajectoryExpert& expert, const TrackList& tracks, const Detections& d, bool with_rows) {
+  const std::uint64_t seq = tracks.header.sequence;
+  auto hand_over = [&](std::int64_t id, const TrackPoint* p, bool ended) {
+    if (p && (p->sequence != seq || p->cluster < 0)) p = nullptr;
+    if (!p) return expert.track(id, nullptr, {}, ended);
+    const tx::TrackEntry e = entry_of(*p, d);
+    const std::span<const float> row =
+        with_rows ? d.features->row(std::size_t(p->cluster)) : std::span<const float>();
+    expert.track(id, &e, row, ended);
+  };
+  for (const TrackState& t : tracks.tracks) hand_over(t.id, &t.now, false);
+  for (const TrackHistory& h : tracks.ended)
+    hand_over(h.id, h.points.empty() ? nullptr : &h.points.back(), true);
+}
+
+void FeatureSetGuard::announce(const nlohmann::json& about) {
+  // Announcements of another shape (another producer's conventions) are left to the first frame.
+  if (!about.is_object()) return;
+  const auto sig = about.find("signature"), dim = about.find("dimension");
+  if (sig == about.end() || dim == about.end() || !sig->is_string() || !dim->is_number_integer() ||
+      dim->get<std::int64_t>() <= 0)
+    return;
+  signature_ = sig->get<std::string>();
+  dimension_ = dim->get<std::uint32_t>();
+  from_ = "the detections input's announcement";
+}
+
+void FeatureSetGuard::check(const FeatureMatrix& fm) {
+  if (!signature_) {
+    signature_ = fm.signature, dimension_ = fm.dimension;
+    from_ = fmt::format("frame {}", fm.header.sequence);
+    return;
+  }
+  if (fm.signature != *signature_ || fm.dimension != dimension_)
+    throw std::runtime_error(fmt::format("frame {}: features '{}' (dimension {}) differ from '{}' (dimension {}) of {}",
+                                         fm.header.sequence, fm.signature, fm.dimension, *signature_, dimension_,
+                                         from_));
+}
+
+SampleBatch& start_batch(FrameContext& f, const FrameHeader& header, const FeatureSetGuard& set) {
+  SampleBatch& batch = f.emplace<SampleBatch>("samples");
+  batch.header = header;
+  batch.signature = set.signature();
+  batch.dimension = set.dimension();
+  return batch;
+}
+
+void add_sample(SampleBatch& batch, std::span<const float> row, std::int8_t label, const SampleOrigin& origin) {
+  batch.values.insert(batch.values.end(), row.begin(), row.end());
+  batch.labels.push_back(label);
+  batch.origins.push_back(origin);
+}
+
+nlohmann::json counters_json(const tx::ExpertCounters& c) {
+  return {{"tracks", c.tracks},
+          {"trajectories_judged", c.trajectories_judged},
+          {"trajectories_accepted", c.trajectories_accepted},
+          {"judgements", c.judgements},
+          {"accepted_judgements", c.accepted_judgements},
+          {"failed", {{"path", c.failed_path}, {"speed", c.failed_speed}, {"variance", c.failed_variance}}},
+          {"samples", c.samples},
+          {"dropped_entries", c.dropped_entries}};
+}
+
+}  // namespace pnlidar::plugins::trajectory

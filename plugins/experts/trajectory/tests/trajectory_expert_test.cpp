@@ -1,0 +1,220 @@
+// The experts' bookkeeping, frame by frame: when tracks are judged, which clusters come out and
+// that each comes out once.
+
+#include "core/trajectory_expert.h"
+
+#include <gtest/gtest.h>
+
+#include <optional>
+#include <set>
+
+#include "trajectory_test_support.h"
+
+namespace pnlidar::trajectory_experts {
+namespace {
+
+using testing::row_of;
+using testing::walking_entry;
+
+struct Report {
+  std::int64_t id;
+  std::optional<TrackEntry> entry;  // none: the track coasted
+  bool ended = false;
+};
+
+struct Emitted {
+  std::uint64_t frame;  // when it came out
+  ExpertSample sample;
+  std::vector<float> row;
+};
+
+// Runs one frame and returns what came out.
+std::vector<Emitted> step(TrajectoryExpert& x, std::uint64_t frame, const std::vector<Report>& reports) {
+  x.begin_frame(2);
+  for (const Report& r : reports) {
+    const std::vector<float> row = r.entry ? row_of(r.entry->sequence) : std::vector<float>{};
+    x.track(r.id, r.entry ? &*r.entry : nullptr, row, r.ended);
+  }
+  x.end_frame();
+  std::vector<Emitted> out;
+  for (std::size_t k = 0; k < x.samples().size(); ++k) {
+    const auto row = x.sample_row(k);
+    out.push_back({frame, x.samples()[k], {row.begin(), row.end()}});
+  }
+  return out;
+}
+
+PositiveRules walking_rules(bool require_human = true) {
+  PositiveRules r;
+  r.min_duration = 3.0, r.min_path = 2.9, r.min_speed = 0.3, r.max_speed = 1.4, r.max_variance = 0.1;
+  r.require_human = require_human;
+  return r;
+}
+
+// Track 7 walking at 1 m/s for `frames` scans; human at the frames listed.
+std::vector<Emitted> run_walker(TrajectoryExpert& x, std::size_t frames, const std::set<std::size_t>& human) {
+  std::vector<Emitted> all;
+  for (std::size_t k = 0; k < frames; ++k) {
+    const auto out = step(x, k, {{7, walking_entry(k, 1.0, 0.0, 0.01, human.count(k) > 0)}});
+    all.insert(all.end(), out.begin(), out.end());
+  }
+  return all;
+}
+
+std::set<std::uint64_t> sequences(const std::vector<Emitted>& e) {
+  std::set<std::uint64_t> s;
+  for (const auto& x : e) s.insert(x.sample.sequence);
+  return s;
+}
+
+TEST(PositiveExpert, TurnsTheNonHumanClustersOfAHumanLikeWalkIntoPositivesOnce) {
+  TrajectoryExpert x(walking_rules(), 600);
+  const auto out = run_walker(x, 60, {10});
+  ASSERT_EQ(out.size(), 59u);  // every frame but the one classified human
+  const auto seqs = sequences(out);
+  EXPECT_EQ(seqs.size(), 59u);  // each once
+  EXPECT_EQ(seqs.count(10), 0u);
+  // Judged first at frame 30 (3 s tracked, 3 m walked): the 30 earlier non-human clusters come
+  // out at once, then one a frame.
+  EXPECT_EQ(out.front().frame, 30u);
+  std::size_t at_30 = 0;
+  for (const auto& e : out) at_30 += e.frame == 30;
+  EXPECT_EQ(at_30, 30u);
+  for (const auto& e : out) {
+    EXPECT_EQ(e.sample.track, 7);
+    EXPECT_EQ(e.sample.cluster, std::int32_t(e.sample.sequence % 7));
+    EXPECT_EQ(e.row, row_of(e.sample.sequence));  // the row buffered with the cluster
+  }
+  const ExpertCounters& c = x.counters();
+  EXPECT_EQ(c.trajectories_judged, 1u);
+  EXPECT_EQ(c.trajectories_accepted, 1u);
+  EXPECT_EQ(c.judgements, 30u);  // frames 30 to 59
+  EXPECT_EQ(c.samples, 59u);
+}
+
+TEST(PositiveExpert, ATrackClassifiedHumanLateGivesItsEarlierClustersThen) {
+  TrajectoryExpert x(walking_rules(), 600);
+  const auto out = run_walker(x, 60, {50});
+  ASSERT_EQ(out.size(), 59u);
+  EXPECT_EQ(out.front().frame, 50u);  // refused (never human) until frame 50
+  EXPECT_EQ(x.counters().failed_never_human, 20u);
+}
+
+TEST(PositiveExpert, WithoutAHumanClusterGivesNothingUnlessTheGateIsOff) {
+  TrajectoryExpert gated(walking_rules(true), 600);
+  EXPECT_TRUE(run_walker(gated, 60, {}).empty());
+  TrajectoryExpert open(walking_rules(false), 600);
+  EXPECT_EQ(run_walker(open, 60, {}).size(), 60u);
+  TrajectoryExpert open_with_human(walking_rules(false), 600);
+  EXPECT_EQ(run_walker(open_with_human, 60, {3, 4}).size(), 60u);  // human ones too
+}
+
+TEST(PositiveExpert, SkipsAClusterTooUncertainOnItsOwn) {
+  TrajectoryExpert x(walking_rules(), 600);
+  std::vector<Emitted> all;
+  for (std::size_t k = 0; k < 40; ++k) {
+    TrackEntry e = walking_entry(k, 1.0, 0.0, k == 35 ? 0.5 : 0.01, k == 0);
+    const auto out = step(x, k, {{7, e}});
+    all.insert(all.end(), out.begin(), out.end());
+  }
+  EXPECT_EQ(all.size(), 38u);  // not 0 (human) nor 35 (0.5 m^2)
+  EXPECT_EQ(sequences(all).count(35), 0u);
+}
+
+TEST(TrajectoryExpert, CoastingAddsNothingAndATrackThatEndsOrVanishesIsForgotten) {
+  TrajectoryExpert x(walking_rules(false), 600);
+  // Observed on even frames only, coasting on odd ones: 20 entries over 3.8 s.
+  std::vector<Emitted> all;
+  for (std::size_t k = 0; k < 40; ++k) {
+    std::vector<Report> r = {{7, std::nullopt}};
+    if (k % 2 == 0) r[0].entry = walking_entry(k, 1.0, 0.0);
+    const auto out = step(x, k, r);
+    all.insert(all.end(), out.begin(), out.end());
+  }
+  EXPECT_EQ(all.size(), 20u);
+  for (const auto& e : all) EXPECT_EQ(e.sample.sequence % 2, 0u);
+  EXPECT_EQ(x.live_tracks(), 1u);
+  // The track ends with a last observation in its deleting frame: that one is judged too.
+  const auto last = step(x, 40, {{7, walking_entry(40, 1.0, 0.0), true}});
+  ASSERT_EQ(last.size(), 1u);
+  EXPECT_EQ(last[0].sample.sequence, 40u);
+  EXPECT_EQ(x.live_tracks(), 0u);
+  // The same id later is a new track: nothing is judged before it is 3 s long again.
+  for (std::size_t k = 41; k < 60; ++k) EXPECT_TRUE(step(x, k, {{7, walking_entry(k, 1.0, 0.0)}}).empty());
+  // Not reported in a frame: vanished, forgotten.
+  step(x, 60, {});
+  EXPECT_EQ(x.live_tracks(), 0u);
+  EXPECT_EQ(x.counters().tracks, 2u);
+}
+
+TEST(TrajectoryExpert, IgnoreAnEntryNotNewerThanTheLastAndKeepOnlyTheNewestEntries) {
+  TrajectoryExpert x(walking_rules(false), 10);
+  for (std::size_t k = 0; k < 25; ++k) step(x, k, {{7, walking_entry(k, 1.0, 0.0)}});
+  EXPECT_EQ(x.counters().dropped_entries, 15u);
+  step(x, 25, {{7, walking_entry(24, 1.0, 0.0)}});  // frame 24 again: ignored
+  EXPECT_EQ(x.counters().dropped_entries, 15u);
+  // 10 entries span 0.9 s: never judged.
+  EXPECT_EQ(x.counters().judgements, 0u);
+}
+
+TEST(TrajectoryExpert, SamplesComeOutInTrackIdOrder) {
+  TrajectoryExpert x(walking_rules(false), 600);
+  std::vector<Emitted> last;
+  for (std::size_t k = 0; k < 31; ++k) {
+    TrackEntry a = walking_entry(k, 1.0, 0.0), b = walking_entry(k, 0.0, 1.0);
+    b.cluster = 100;
+    last = step(x, k, {{9, b}, {3, a}});
+  }
+  ASSERT_EQ(last.size(), 62u);
+  EXPECT_EQ(last.front().sample.track, 3);
+  EXPECT_EQ(last.back().sample.track, 9);
+  EXPECT_TRUE(x.accepted_now(3));
+  EXPECT_TRUE(x.accepted_now(9));
+  EXPECT_FALSE(x.accepted_now(4));
+}
+
+TEST(NegativeExpert, TurnsTheHumanClustersOfAStaticObjectIntoNegativesOnce) {
+  TrajectoryExpert x(NegativeRules{}, 600);
+  std::vector<Emitted> all;
+  for (std::size_t k = 0; k < 60; ++k) {
+    const auto out = step(x, k, {{4, testing::swaying_entry(k, 0.001, k != 45)}});
+    all.insert(all.end(), out.begin(), out.end());
+  }
+  ASSERT_EQ(all.size(), 59u);
+  EXPECT_EQ(sequences(all).size(), 59u);
+  EXPECT_EQ(sequences(all).count(45), 0u);  // classified non-human: nothing to correct
+  EXPECT_EQ(all.front().frame, 30u);        // 31 entries
+  // Not classified human at all: nothing.
+  TrajectoryExpert y(NegativeRules{}, 600);
+  for (std::size_t k = 0; k < 60; ++k) EXPECT_TRUE(step(y, k, {{4, testing::swaying_entry(k, 0.001, false)}}).empty());
+  EXPECT_EQ(y.counters().trajectories_accepted, 1u);
+}
+
+TEST(NegativeExpert, APersonSwayingThreeCentimetresIsStaticByEq13ButNotByTheTotalPath) {
+  // Eq. 13 bounds each step: 3 cm steps pass, so the person's human clusters become negatives.
+  TrajectoryExpert per_step(NegativeRules{}, 600);
+  std::size_t samples = 0;
+  for (std::size_t k = 0; k < 60; ++k) samples += step(per_step, k, {{4, testing::swaying_entry(k, 0.03)}}).size();
+  EXPECT_EQ(samples, 60u);  // the first judgement (31 entries) takes the whole window, then one a frame
+  // The authors' sum of the steps (0.9 m over 31 entries) refuses every window.
+  NegativeRules total;
+  total.per_step = false;
+  TrajectoryExpert x(total, 600);
+  for (std::size_t k = 0; k < 60; ++k) EXPECT_TRUE(step(x, k, {{4, testing::swaying_entry(k, 0.03)}}).empty());
+  EXPECT_EQ(x.counters().failed_path, 30u);
+}
+
+TEST(TrajectoryExpert, RefuseBrokenRules) {
+  EXPECT_THROW(TrajectoryExpert(walking_rules(), 1), std::invalid_argument);
+  PositiveRules p = walking_rules();
+  p.min_speed = 3;
+  EXPECT_THROW(TrajectoryExpert(p, 10), std::invalid_argument);
+  TrajectoryExpert x(walking_rules(), 10);
+  x.begin_frame(2);
+  const TrackEntry e = walking_entry(0, 1, 0);
+  const std::vector<float> three = {1, 2, 3};
+  EXPECT_THROW(x.track(1, &e, three, false), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace pnlidar::trajectory_experts

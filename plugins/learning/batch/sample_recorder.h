@@ -1,0 +1,52 @@
+#pragma once
+
+// learning.batch's files in <output>/samples/: <stage>.libsvm (every sample), its sidecar
+// <stage>.libsvm.json, <stage>.origins.csv (where each sample came from, line for line) and
+// <stage>_rounds.json (the rounds given out). The two append-only files get each frame's lines in
+// one flushed write each; whole files are written atomically. A resumed run reads them back.
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+
+#include "pnlidar/learning/sample_files.h"
+
+namespace pnlidar::plugins {
+
+// What an earlier run in the same folder left.
+struct RecordedRun {
+  bool found = false;  // there was a sample file to read back
+  sample_files::Recorded recorded;
+  nlohmann::json rounds = nlohmann::json::array();  // [{round, sequence, positives, negatives, rows}]
+};
+
+class SampleRecorder {
+ public:
+  // A fresh run: empties the sample, origins and rounds files and removes a stale sidecar.
+  void start(const std::filesystem::path& dir, const std::string& stage);
+  // A resumed run: reads back what the earlier run recorded, rewrites the files from what was kept
+  // when a write had been cut short, then appends after it. Starts afresh when there is no sample
+  // file. Errors name the file (and line).
+  RecordedRun resume(const std::filesystem::path& dir, const std::string& stage);
+
+  bool active() const { return samples_.is_open(); }
+  const std::filesystem::path& samples_path() const { return samples_path_; }
+  const std::filesystem::path& rounds_path() const { return rounds_path_; }
+
+  void write_sidecar(const sample_files::Sidecar& about) const;
+  // Appends one frame's rows and their origins (lines of the two files, in the same order).
+  void append(std::string_view rows, std::string_view origins);
+  void write_rounds(const nlohmann::json& rounds) const;
+  void close();
+
+ private:
+  void name_files(const std::filesystem::path& dir, const std::string& stage);
+  void open_streams(std::ios::openmode mode);
+
+  std::filesystem::path samples_path_, origins_path_, rounds_path_;
+  std::ofstream samples_, origins_;
+};
+
+}  // namespace pnlidar::plugins

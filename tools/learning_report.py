@@ -1,0 +1,161 @@
+#!/usr/bin/python3
+"""Online learning results from pnlidar runs: Table 5, Fig. 15 and the demo's summary.
+
+  learning_report.py rounds <run dir>            every round of every eval.learning stage: samples so far,
+                                                 the experts' P+, R+, P-, R-, eq. 14's eigenvalues, AP and F1
+  learning_report.py table5 <run dir>...         one row per run: the experts over all rounds (Table 5)
+  learning_report.py fig15 <run dir>... --offline <run dir> --png f.png
+                                                 PR curves of each online run's first and last round against
+                                                 the offline classifier (Fig. 15)
+  learning_report.py summary <run dir>           the rounds, then how far the last classifier beats the first
+
+A run dir is what `pnlidar run <pipeline> --output <dir>` wrote: metrics.json, run.json and, per
+eval.learning stage, <stage>_round_<k>_pr.csv. Plots need python3-matplotlib (Debian).
+"""
+import argparse
+import csv
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from pnlidar_runs import load_run, read_curve, stages_of_type  # noqa: E402
+
+
+def learning_stages(path):
+    run, metrics = load_run(path)
+    found = [(name, m) for name, m in metrics.items() if isinstance(m, dict) and m.get("kind") == "learning"]
+    if not found:
+        sys.exit(f"{path}: no eval.learning metrics in metrics.json")
+    return run, found
+
+
+def num(x, digits=3):
+    if x is None or (isinstance(x, float) and math.isnan(x)):
+        return "-"
+    return f"{x:.{digits}f}" if isinstance(x, float) else str(x)
+
+
+def print_table(head, rows):
+    widths = [max(len(h), *(len(r[i]) for r in rows)) if rows else len(h) for i, h in enumerate(head)]
+    print("  ".join(h.ljust(w) for h, w in zip(head, widths)))
+    for r in rows:
+        print("  ".join(c.ljust(w) for c, w in zip(r, widths)))
+
+
+def rounds(path):
+    _, found = learning_stages(path)
+    for name, m in found:
+        print(f"{os.path.basename(os.path.normpath(path))}: {name}")
+        head = ["round", "positives", "negatives", "P+", "R+", "P-", "R-", "lambda1", "lambda2", "AP", "F1"]
+        rows = [[str(r.get("round")), str(r.get("positives")), str(r.get("negatives")), num(r.get("p_precision")),
+                 num(r.get("p_recall")), num(r.get("n_precision")), num(r.get("n_recall")), num(r.get("lambda1")),
+                 num(r.get("lambda2")), num(r.get("ap")), num(r.get("f1"))] for r in m.get("rounds", [])]
+        print_table(head, rows)
+
+
+def learner_quota(run):
+    found = stages_of_type(run, "learning.")
+    if not found:
+        return "?"
+    p = found[0]["params"]
+    return f"{p.get('round_positives', '?')}/{p.get('round_negatives', '?')}"
+
+
+def table5(paths):
+    head = ["run", "retrain every", "rounds", "P+", "R+", "P-", "R-", "lambda1", "lambda2", "recall counts"]
+    rows = []
+    for path in paths:
+        run, found = learning_stages(path)
+        for name, m in found:
+            o = m.get("overall", {})  # every round >= 0, counted by eval.learning itself
+            rows.append([os.path.basename(os.path.normpath(path)), learner_quota(run), str(o.get("rounds")),
+                         num(o.get("p_precision")), num(o.get("p_recall")), num(o.get("n_precision")),
+                         num(o.get("n_recall")), num(o.get("lambda1")), num(o.get("lambda2")),
+                         m.get("recall_counts", "?")])
+    print_table(head, rows)
+
+
+def scored_rounds(m):
+    return [r for r in m.get("rounds", []) if r.get("ap") is not None]
+
+
+def fig15(paths, offline, png, title):
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        sys.exit("matplotlib is missing: apt-get install python3-matplotlib")
+    fig, axes = plt.subplots(1, len(paths), figsize=(5.2 * len(paths), 4.6), squeeze=False)
+    offline_curve = None
+    if offline:
+        _, metrics = load_run(offline)
+        for name, m in metrics.items():
+            if isinstance(m, dict) and m.get("kind") == "classification" and name == "classification":
+                offline_curve = (read_curve(os.path.join(offline, f"{name}_pr.csv")), m)
+    for ax, path in zip(axes[0], paths):
+        _, found = learning_stages(path)
+        name, m = found[0]
+        done = scored_rounds(m)
+        if not done:
+            sys.exit(f"{path}: no round was scored on a test set")
+        for r, style in ((done[0], "--"), (done[-1], "-")):
+            curve = os.path.join(path, f"{name}_round_{r['round']}_pr.csv")
+            recall, precision = read_curve(curve)
+            ax.plot(recall, precision, style, label=f"online, round {r['round']}: AP {r['ap']:.3f}")
+        if offline_curve:
+            (recall, precision), om = offline_curve
+            ax.plot(recall, precision, ":", label=f"offline, 1,000 labels: AP {om['ap']:.3f}")
+        ax.set_title(os.path.basename(os.path.normpath(path)))
+        ax.set_xlim(0, 1)
+        ax.set_ylim(0, 1.02)
+        ax.set_xlabel("recall")
+        ax.set_ylabel("precision")
+        ax.grid(alpha=0.3)
+        ax.legend(loc="lower left", fontsize=8)
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(png, dpi=120)
+    print(f"wrote {png}")
+
+
+def summary(path):
+    rounds(path)
+    _, found = learning_stages(path)
+    for name, m in found:
+        done = scored_rounds(m)
+        if len(done) < 2:
+            print(f"{name}: fewer than two rounds were scored; nothing to compare")
+            continue
+        first, last = done[0], done[-1]
+        print(f"\n{name}: AP {first['ap']:.3f} after round {first['round']} -> {last['ap']:.3f} after round "
+              f"{last['round']} ({last['ap'] - first['ap']:+.3f}); F1 {num(first.get('f1'))} -> {num(last.get('f1'))}; "
+              f"trained on {last.get('positives')} positives and {last.get('negatives')} negatives, "
+              f"{num(first.get('positives'))} + {num(first.get('negatives'))} of them labelled by hand")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = ap.add_subparsers(dest="command", required=True)
+    sub.add_parser("rounds").add_argument("run")
+    sub.add_parser("summary").add_argument("run")
+    sub.add_parser("table5").add_argument("runs", nargs="+")
+    p = sub.add_parser("fig15")
+    p.add_argument("runs", nargs="+")
+    p.add_argument("--offline", help="a run of pipelines/classification/offline_svm.yaml")
+    p.add_argument("--png", required=True)
+    p.add_argument("--title", default="Online learning: first and last round against the offline classifier")
+    a = ap.parse_args()
+    if a.command == "rounds":
+        rounds(a.run)
+    elif a.command == "summary":
+        summary(a.run)
+    elif a.command == "table5":
+        table5(a.runs)
+    else:
+        fig15(a.runs, a.offline, a.png, a.title)
+
+
+if __name__ == "__main__":
+    main()
