@@ -2,11 +2,19 @@
 
 # The scoring core, framework-free; other plugins (a learner's held-out evaluation) link it
 # as pnlidar::classification_score.
-add_library(pnlidar_classification_score STATIC core/classification_score.cpp core/precision_recall.cpp)
+add_library(pnlidar_classification_score STATIC
+  core/classification_score.cpp core/precision_recall.cpp core/truth_rules.cpp)
 add_library(pnlidar::classification_score ALIAS pnlidar_classification_score)
 target_include_directories(pnlidar_classification_score PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core")
+target_link_libraries(pnlidar_classification_score PRIVATE fmt::fmt)
 set_target_properties(pnlidar_classification_score PROPERTIES POSITION_INDEPENDENT_CODE ON
                       CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+# Framework-side helpers for the stages that score detections (this one, eval.learning).
+add_library(pnlidar_classification_stage_support INTERFACE)
+add_library(pnlidar::classification_stage_support ALIAS pnlidar_classification_stage_support)
+target_include_directories(pnlidar_classification_stage_support INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/adapter")
+target_link_libraries(pnlidar_classification_stage_support INTERFACE pnlidar_classification_score)
 
 # The PNG drawing, kept apart so that the core needs no OpenCV.
 add_library(pnlidar_classification_pr_plot STATIC plot/pr_plot.cpp)
@@ -18,10 +26,11 @@ set_target_properties(pnlidar_classification_pr_plot PROPERTIES POSITION_INDEPEN
                       CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 pnlidar_add_plugin(eval_classification SOURCES classification_stage.cpp
-                   LIBRARIES pnlidar_classification_score pnlidar_classification_pr_plot)
+                   LIBRARIES pnlidar_classification_stage_support pnlidar_classification_pr_plot)
 
 if(PNLIDAR_BUILD_TESTS)
-  add_executable(classification_score_test tests/classification_score_test.cpp tests/precision_recall_test.cpp)
+  add_executable(classification_score_test tests/classification_score_test.cpp tests/precision_recall_test.cpp
+                 tests/truth_rules_test.cpp)
   target_link_libraries(classification_score_test PRIVATE pnlidar_classification_score GTest::gtest_main)
   gtest_discover_tests(classification_score_test DISCOVERY_TIMEOUT 60)
 

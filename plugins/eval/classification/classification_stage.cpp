@@ -13,10 +13,14 @@
 #include "pnlidar/types/detections.h"
 #include "pnlidar/types/ground_truth.h"
 #include "pr_plot.h"
+#include "scoring_adapter.h"
+#include "truth_rules.h"
 
 namespace pnlidar::plugins {
 
 namespace {
+
+using scoring_adapter::axis_box;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -35,19 +39,10 @@ nlohmann::json counts_json(const eval::DecisionCounts& c, double ap) {
           {"ap", number(ap)}};
 }
 
-eval::AxisBox axis_box(const Box3& b) { return {b.min, b.max}; }
-
 bool contains(const std::vector<std::string>& list, const std::string& s) {
   for (const auto& x : list)
     if (x == s) return true;
   return false;
-}
-
-std::string pr_csv(const eval::PrCurve& curve) {
-  std::string out = "recall,precision,threshold\n";
-  for (const eval::PrPoint& p : curve.points)
-    out += fmt::format("{:.6f},{:.6f},{:.6g}\n", p.recall, p.precision, p.threshold);
-  return out;
 }
 
 }  // namespace
@@ -101,12 +96,10 @@ class ClassificationEvaluator : public Stage {
   void open(StageContext& ctx, const Params& p) override {
     name_ = ctx.name();
     output_dir_ = ctx.output_dir();
-    classes_ = p.get<std::vector<std::string>>("classes");
-    ignore_classes_ = p.get<std::vector<std::string>>("ignore_classes");
-    min_points_ = std::uint32_t(p.get<std::int64_t>("min_points"));
-    max_visibility_ = int(p.get<std::int64_t>("max_visibility"));
     const auto range = p.get<std::vector<double>>("range");
-    min_range_ = range[0], max_range_ = range[1];
+    truth_rules_ = {p.get<std::vector<std::string>>("classes"), p.get<std::vector<std::string>>("ignore_classes"),
+                    std::uint32_t(p.get<std::int64_t>("min_points")), int(p.get<std::int64_t>("max_visibility")),
+                    range[0], range[1]};
     const auto seq = p.get<std::vector<std::int64_t>>("sequence_range");
     first_sequence_ = seq[0], last_sequence_ = seq[1];
     require_model_ = p.get<bool>("require_model");
@@ -140,21 +133,16 @@ class ClassificationEvaluator : public Stage {
                              det.probability[k], det.human[k] != 0});
     }
     truths_.clear();
-    for (const ObjectTruth& o : truth.objects) {
-      const bool human = contains(classes_, o.cls);
-      if (!human && !contains(ignore_classes_, o.cls)) continue;  // overlapping it is a false positive
-      const double range = std::hypot(o.centroid[0], o.centroid[1]);
-      const bool scored = human && o.visibility <= max_visibility_ && o.point_count >= min_points_ &&
-                          range >= min_range_ && (max_range_ == 0 || range <= max_range_);
-      truths_.push_back({axis_box(o.box), range, !scored});
-    }
+    for (const ObjectTruth& o : truth.objects)
+      if (auto t = eval::truth_box({o.cls, axis_box(o.box), o.centroid, o.visibility, o.point_count}, truth_rules_))
+        truths_.push_back(*t);
     score_.add_frame(candidates_, truths_);
   }
 
   void close(StageContext& ctx) override {
     if (output_dir_.empty()) return;
     const eval::PrCurve curve = score_.curve();
-    write_file_atomically(output_dir_ / (name_ + "_pr.csv"), pr_csv(curve));
+    write_file_atomically(output_dir_ / (name_ + "_pr.csv"), eval::pr_csv(curve));
     if (!plot_) return;
     const eval::DecisionCounts& c = score_.counts();
     eval::PrPlotInput plot{name_, curve.points, curve.ap, c.f1(), c.recall(), c.precision(),
@@ -190,14 +178,8 @@ class ClassificationEvaluator : public Stage {
 
  private:
   static void check_shape(const Detections& det) {
+    if (!scoring_adapter::check_verdicts(det)) return;
     const std::size_t n = det.size();
-    if (det.human.size() != n)
-      throw std::runtime_error(fmt::format("detections of scan {}: {} probabilities but {} decisions",
-                                           det.header.sequence, n, det.human.size()));
-    if (n == 0) return;
-    if (!det.clusters)
-      throw std::runtime_error(fmt::format("detections of scan {} carry no clusters: their boxes are needed",
-                                           det.header.sequence));
     if (det.clusters->size() != n || det.clusters->boxes.size() != n || det.clusters->centroids.size() != n)
       throw std::runtime_error(fmt::format("detections of scan {}: {} verdicts for {} clusters ({} boxes, {} "
                                            "centroids)", det.header.sequence, n, det.clusters->size(),
@@ -216,10 +198,7 @@ class ClassificationEvaluator : public Stage {
 
   std::string name_;
   std::filesystem::path output_dir_;
-  std::vector<std::string> classes_, ignore_classes_;
-  std::uint32_t min_points_ = 5;
-  int max_visibility_ = 1;
-  double min_range_ = 0, max_range_ = 0;
+  eval::TruthRules truth_rules_;
   std::int64_t first_sequence_ = 0, last_sequence_ = -1;
   bool require_model_ = true, plot_ = true;
   eval::ClassificationScore score_;

@@ -12,7 +12,7 @@ set_target_properties(pnlidar_learning_eval_core PROPERTIES POSITION_INDEPENDENT
                       CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 pnlidar_add_plugin(eval_learning SOURCES learning_stage.cpp learning_contract.cpp learning_report.cpp
-                   LIBRARIES pnlidar_learning_eval_core)
+                   LIBRARIES pnlidar_learning_eval_core pnlidar::classification_stage_support)
 
 if(PNLIDAR_BUILD_TESTS)
   add_executable(learning_eval_core_test

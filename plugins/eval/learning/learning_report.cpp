@@ -1,7 +1,5 @@
 #include "learning_report.h"
 
-#include <fmt/format.h>
-
 #include <cmath>
 
 namespace pnlidar::eval {
@@ -80,13 +78,6 @@ nlohmann::json round_json(std::int64_t round, const RoundRecord& r, bool correct
                          {"scoring_ms", s->ms}}
         : nlohmann::json(nullptr);
   return j;
-}
-
-std::string pr_csv(const PrCurve& curve) {
-  std::string out = "recall,precision,threshold\n";
-  for (const PrPoint& p : curve.points)
-    out += fmt::format("{:.6f},{:.6f},{:.6g}\n", p.recall, p.precision, p.threshold);
-  return out;
 }
 
 }  // namespace pnlidar::eval

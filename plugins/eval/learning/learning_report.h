@@ -1,7 +1,7 @@
 #pragma once
 
-// What eval.learning keeps per training round, and how it is written into metrics.json and
-// the PR-curve files. Plain data and JSON; no stage code.
+// What eval.learning keeps per training round, and how it is written into metrics.json (the
+// PR-curve files use eval.classification's pr_csv). Plain data and JSON; no stage code.
 
 #include <cstdint>
 #include <map>
@@ -45,7 +45,5 @@ struct RoundRecord {
 nlohmann::json round_json(std::int64_t round, const RoundRecord& r, bool corrections_only);
 // The experts' rates and the eigenvalues of eq. (14) from a tally: for rounds and totals.
 nlohmann::json stability_json(const RoundTally& t, bool corrections_only);
-// "recall,precision,threshold" and one row per point of the curve.
-std::string pr_csv(const PrCurve& curve);
 
 }  // namespace pnlidar::eval

@@ -21,12 +21,14 @@
 #include "pnlidar/types/ground_truth.h"
 #include "pnlidar/types/model.h"
 #include "pnlidar/types/samples.h"
+#include "scoring_adapter.h"
+#include "truth_rules.h"
 
 namespace pnlidar::plugins {
 
 namespace {
 
-eval::AxisBox axis_box(const Box3& b) { return {b.min, b.max}; }
+using scoring_adapter::axis_box;
 
 // The source's announced frame plan ({"segments": [[first, count, stride], ...]}), if any.
 std::optional<std::vector<eval::PlannedSegment>> announced_plan(const nlohmann::json& about) {
@@ -50,8 +52,6 @@ class LearningEvaluator : public Stage {
   void open(StageContext& ctx, const Params& p) override {
     name_ = ctx.name();
     output_dir_ = ctx.output_dir();
-    classes_ = p.get<std::vector<std::string>>("classes");
-    ignore_classes_ = p.get<std::vector<std::string>>("ignore_classes");
     min_iou_ = p.get<double>("min_iou");
     history_ = eval::LabelHistory(p.get<std::size_t>("history_frames"));
     check_rows_ = p.get<bool>("check_rows");
@@ -61,10 +61,10 @@ class LearningEvaluator : public Stage {
     if (has_test_) test_first_ = test[0], test_last_ = test[1];
     count_test_frames_ = p.get<bool>("count_test_frames");
     threshold_ = float(p.get<double>("threshold"));
-    min_points_ = std::uint32_t(p.get<std::int64_t>("min_points"));
-    max_visibility_ = int(p.get<std::int64_t>("max_visibility"));
     const auto range = p.get<std::vector<double>>("range");
-    min_range_ = range[0], max_range_ = range[1];
+    truth_rules_ = {p.get<std::vector<std::string>>("classes"), p.get<std::vector<std::string>>("ignore_classes"),
+                    std::uint32_t(p.get<std::int64_t>("min_points")), int(p.get<std::int64_t>("max_visibility")),
+                    range[0], range[1]};
     held_out_ = eval::HeldOutSet({min_iou_, {}, p.get<std::string>("unclustered") == "missed"});
     model_ = ctx.resource<ClassifierModel>("model");
     training_ = ctx.resource<TrainingSet>("training_set");
@@ -175,14 +175,8 @@ class LearningEvaluator : public Stage {
   }
 
   static void check_shape(const Detections& det) {
+    if (!scoring_adapter::check_verdicts(det)) return;
     const std::size_t n = det.size();
-    if (det.human.size() != n)
-      throw std::runtime_error(fmt::format("detections of scan {}: {} probabilities but {} decisions",
-                                           det.header.sequence, n, det.human.size()));
-    if (n == 0) return;
-    if (!det.clusters)
-      throw std::runtime_error(
-          fmt::format("detections of scan {} carry no clusters: their boxes are needed", det.header.sequence));
     if (det.clusters->boxes.size() != n || det.clusters->centroids.size() != n)
       throw std::runtime_error(fmt::format("detections of scan {}: {} verdicts for {} boxes and {} centroids",
                                            det.header.sequence, n, det.clusters->boxes.size(),
@@ -197,8 +191,8 @@ class LearningEvaluator : public Stage {
   void label_clusters(const Detections& det, const GroundTruth& truth, bool counts) {
     objects_.clear();
     for (const ObjectTruth& o : truth.objects) {
-      const bool human = contains(classes_, o.cls);
-      if (human || contains(ignore_classes_, o.cls)) objects_.push_back({axis_box(o.box), human});
+      const eval::TruthRole role = eval::truth_role(o.cls, truth_rules_);
+      if (role != eval::TruthRole::Other) objects_.push_back({axis_box(o.box), role == eval::TruthRole::Human});
     }
     eval::RoundTally* tally = counts ? &rounds_[det.model_round].tally : nullptr;
     if (tally) tally->add_frame(det.header.sequence);
@@ -241,14 +235,9 @@ class LearningEvaluator : public Stage {
       candidates_.push_back({axis_box(det.clusters->boxes[k]), std::hypot(c[0], c[1])});
     }
     truths_.clear();
-    for (const ObjectTruth& o : truth.objects) {
-      const bool human = contains(classes_, o.cls);
-      if (!human && !contains(ignore_classes_, o.cls)) continue;  // overlapping it is a false positive
-      const double range = std::hypot(o.centroid[0], o.centroid[1]);
-      const bool scored = human && o.visibility <= max_visibility_ && o.point_count >= min_points_ &&
-                          range >= min_range_ && (max_range_ == 0 || range <= max_range_);
-      truths_.push_back({axis_box(o.box), range, !scored});
-    }
+    for (const ObjectTruth& o : truth.objects)
+      if (auto t = eval::truth_box({o.cls, axis_box(o.box), o.centroid, o.visibility, o.point_count}, truth_rules_))
+        truths_.push_back(*t);
     const std::span<const float> rows =
         det.features ? std::span<const float>(det.features->values) : std::span<const float>();
     try {
@@ -329,14 +318,11 @@ class LearningEvaluator : public Stage {
 
   std::string name_;
   std::filesystem::path output_dir_;
-  std::vector<std::string> classes_, ignore_classes_;
+  eval::TruthRules truth_rules_;
   double min_iou_ = 0.5;
   bool check_rows_ = true, corrections_only_ = false, has_test_ = false, count_test_frames_ = false;
   std::int64_t test_first_ = 0, test_last_ = -1;
   float threshold_ = 0.5f;
-  std::uint32_t min_points_ = 5;
-  int max_visibility_ = 1;
-  double min_range_ = 0, max_range_ = 0;
   std::optional<std::uint64_t> expected_test_frames_;
 
   eval::LabelHistory history_{1};

@@ -112,6 +112,9 @@ class BatchLearner : public Stage {
     // Values published in open() are visible from the first frame: a file that fills round 0
     // gives the classifier a model before the first scan (and a resumed run gives out a round that
     // fell due just before the earlier one stopped).
+    // A resumed run gives its last round out again, for a classifier killed before it trained it
+    // (a classifier that has that round's model skips it); a round due since replaces it.
+    if (earlier.found && !rounds_.empty()) republish_last_round();
     publish_due_round(replayed_until_.value_or(0));
   }
 
@@ -270,19 +273,7 @@ class BatchLearner : public Stage {
   void publish_due_round(std::uint64_t sequence) {
     const auto round = schedule_.next();
     if (!round) return;
-    learning::balanced_rows(pool_.labels, round->per_class, rows_);
-    auto set = std::make_shared<TrainingSet>();
-    set->signature = pool_.signature;
-    set->dimension = pool_.dimension;
-    set->round = round->number;
-    set->sequence = sequence;
-    set->values.reserve(rows_.size() * pool_.dimension);
-    for (std::uint32_t k : rows_) {
-      const auto row = pool_.row(k);
-      set->values.insert(set->values.end(), row.begin(), row.end());
-      set->labels.push_back(pool_.labels[k]);
-      set->origins.push_back(pool_.origins[k]);
-    }
+    auto set = make_set(round->number, round->per_class, sequence);
     rounds_.push_back({{"round", set->round},
                        {"sequence", sequence},
                        {"positives", set->positives()},
@@ -292,6 +283,33 @@ class BatchLearner : public Stage {
                set->positives(), set->negatives(), schedule_.arrived_positives(), schedule_.arrived_negatives());
     training_set_.publish(std::move(set));
     recorder_.write_rounds(rounds_);
+  }
+
+  void republish_last_round() {
+    const nlohmann::json& last = rounds_.back();
+    auto set = make_set(last["round"].get<std::uint64_t>(), last["positives"].get<std::uint64_t>(),
+                        last["sequence"].get<std::uint64_t>());
+    log_->info("resumed: round {} given out again ({} positives and {} negatives)", set->round, set->positives(),
+               set->negatives());
+    training_set_.publish(std::move(set));
+  }
+
+  // The set of round `number`: `per_class` samples of each class from the pool, in arrival order.
+  std::shared_ptr<TrainingSet> make_set(std::uint64_t number, std::uint64_t per_class, std::uint64_t sequence) {
+    learning::balanced_rows(pool_.labels, per_class, rows_);
+    auto set = std::make_shared<TrainingSet>();
+    set->signature = pool_.signature;
+    set->dimension = pool_.dimension;
+    set->round = number;
+    set->sequence = sequence;
+    set->values.reserve(rows_.size() * pool_.dimension);
+    for (std::uint32_t k : rows_) {
+      const auto row = pool_.row(k);
+      set->values.insert(set->values.end(), row.begin(), row.end());
+      set->labels.push_back(pool_.labels[k]);
+      set->origins.push_back(pool_.origins[k]);
+    }
+    return set;
   }
 
   // Appends the samples that arrived since the last call, with their origins, and flushes both

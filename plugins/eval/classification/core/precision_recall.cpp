@@ -1,5 +1,7 @@
 #include "precision_recall.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -41,6 +43,13 @@ double average_precision(std::span<const PrPoint> points) {
     area += (points[i].recall - previous_recall) * best_to_the_right;
   }
   return area;
+}
+
+std::string pr_csv(const PrCurve& curve) {
+  std::string out = "recall,precision,threshold\n";
+  for (const PrPoint& p : curve.points)
+    out += fmt::format("{:.6f},{:.6f},{:.6g}\n", p.recall, p.precision, p.threshold);
+  return out;
 }
 
 }  // namespace pnlidar::eval

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 namespace pnlidar::eval {
@@ -36,5 +37,8 @@ PrCurve precision_recall(std::span<const RankedDetection> detections, std::uint6
 // Area under the curve with precision made monotone from the right (VOC 2010+):
 // sum over recall steps of the step times the best precision at that recall or beyond.
 double average_precision(std::span<const PrPoint> points);
+
+// The curve as CSV: a "recall,precision,threshold" header, then one row per point in order.
+std::string pr_csv(const PrCurve& curve);
 
 }  // namespace pnlidar::eval

@@ -39,8 +39,17 @@ TEST(BatchLearnerResume, ContinuesThePoolAndTheRoundsAndSkipsReplayedFrames) {
   ASSERT_EQ(lines(first_samples), 6u);
 
   Learner l(kRules, dir.path(), true);
-  // The source replays frames 1-3: nothing from them is taken again, and no round is given out.
-  for (const Inputs& in : kFirstRun) EXPECT_FALSE(l.tick(in));
+  // The last round is given out once more at open, for a classifier killed before training it.
+  // The source replays frames 1-3: nothing from them is taken again, and no new round is given out.
+  for (std::size_t k = 0; k < kFirstRun.size(); ++k) {
+    auto set = l.tick(kFirstRun[k]);
+    if (k > 0) {
+      EXPECT_FALSE(set);
+      continue;
+    }
+    ASSERT_TRUE(set);
+    EXPECT_EQ(set->round, 0u);
+  }
   // Frame 4 brings the 3 new of each class round 1 needs (the 2 waiting positives count).
   EXPECT_FALSE(l.tick({{"positive", batch(4, {1, -1, -1, -1})}}));
   auto round1 = l.tick();

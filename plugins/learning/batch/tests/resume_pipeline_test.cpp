@@ -55,7 +55,9 @@ TEST(ResumedPipeline, EndsWithTheSamplesAndRoundsOfAnUninterruptedRun) {
   const auto& c = m["classify"];
   EXPECT_EQ(c["resumed_from_round"], first["classify"]["current_round"]);
   EXPECT_EQ(c["frames_without_model"], 0);
-  EXPECT_TRUE(c["skipped_rounds"].empty());
+  // The learner's last round, given out again at open, is the one the resumed model already has.
+  ASSERT_EQ(c["skipped_rounds"].size(), 1u) << c["skipped_rounds"].dump();
+  EXPECT_EQ(c["skipped_rounds"][0], first_rounds.back()["round"]);
   ASSERT_GE(c["rounds"].size(), 1u);
   EXPECT_GT(c["rounds"][0]["round"], c["resumed_from_round"]);
   EXPECT_EQ(c["current_round"], m["learner"]["rounds"].back()["round"]);
