@@ -138,3 +138,17 @@ function(pnlidar_add_plugin_test name)
   add_dependencies(${name} pnlidar_${ARG_PLUGIN})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
+
+# pnlidar_core_library(<target>)
+#
+# The settings every plugin's framework-free core library shares: C++20, position-independent
+# (it is linked into a MODULE), hidden symbols (they stay private to the plugin that links it),
+# and warnings.
+function(pnlidar_core_library target)
+  target_compile_features(${target} PUBLIC cxx_std_20)
+  target_compile_options(${target} PRIVATE -Wall -Wextra)
+  set_target_properties(${target} PROPERTIES
+    POSITION_INDEPENDENT_CODE ON
+    CXX_VISIBILITY_PRESET hidden
+    VISIBILITY_INLINES_HIDDEN ON)
+endfunction()

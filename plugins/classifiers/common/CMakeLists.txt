@@ -6,7 +6,6 @@
 #   pnlidar::classifier_testing  synthetic labelled samples for tests and benchmarks
 # Samples files (`training_samples`) are pnlidar::sample_files, from plugins/learning/batch.
 
-set(_hidden_pic POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 add_library(pnlidar_classifier_core STATIC
   core/feature_scaling.cpp
@@ -15,9 +14,7 @@ add_library(pnlidar_classifier_core STATIC
 add_library(pnlidar::classifier_core ALIAS pnlidar_classifier_core)
 target_include_directories(pnlidar_classifier_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
 target_link_libraries(pnlidar_classifier_core PUBLIC nlohmann_json::nlohmann_json)
-target_compile_features(pnlidar_classifier_core PUBLIC cxx_std_20)
-target_compile_options(pnlidar_classifier_core PRIVATE -Wall -Wextra)
-set_target_properties(pnlidar_classifier_core PROPERTIES ${_hidden_pic})
+pnlidar_core_library(pnlidar_classifier_core)
 
 add_library(pnlidar_classifier_common STATIC
   adapter/scaled_model.cpp
@@ -27,8 +24,7 @@ add_library(pnlidar_classifier_common STATIC
 add_library(pnlidar::classifier_common ALIAS pnlidar_classifier_common)
 target_link_libraries(pnlidar_classifier_common PUBLIC pnlidar_classifier_core pnlidar::framework
                       PRIVATE pnlidar::sample_files)
-target_compile_options(pnlidar_classifier_common PRIVATE -Wall -Wextra)
-set_target_properties(pnlidar_classifier_common PROPERTIES ${_hidden_pic})
+pnlidar_core_library(pnlidar_classifier_common)
 
 add_library(pnlidar_classifier_testing INTERFACE)
 add_library(pnlidar::classifier_testing ALIAS pnlidar_classifier_testing)

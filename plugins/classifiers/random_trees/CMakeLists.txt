@@ -3,10 +3,7 @@ add_library(pnlidar_random_trees_core STATIC core/random_forest.cpp)
 add_library(pnlidar::random_trees_core ALIAS pnlidar_random_trees_core)
 target_include_directories(pnlidar_random_trees_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(pnlidar_random_trees_core PUBLIC pnlidar::opencv_ml pnlidar::opencv_core)
-target_compile_features(pnlidar_random_trees_core PUBLIC cxx_std_20)
-target_compile_options(pnlidar_random_trees_core PRIVATE -Wall -Wextra)
-set_target_properties(pnlidar_random_trees_core PROPERTIES POSITION_INDEPENDENT_CODE ON
-                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+pnlidar_core_library(pnlidar_random_trees_core)
 
 pnlidar_add_plugin(classifiers_random_trees SOURCES random_trees_stage.cpp
                    LIBRARIES pnlidar_random_trees_core pnlidar::classifier_common)

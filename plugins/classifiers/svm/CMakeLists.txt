@@ -3,9 +3,7 @@ add_library(pnlidar_svm_core STATIC core/libsvm_training.cpp core/dense_rbf_svm.
 add_library(pnlidar::svm_core ALIAS pnlidar_svm_core)
 target_include_directories(pnlidar_svm_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(pnlidar_svm_core PUBLIC pnlidar::classifier_core pnlidar::libsvm Eigen3::Eigen Threads::Threads)
-target_compile_options(pnlidar_svm_core PRIVATE -Wall -Wextra)
-set_target_properties(pnlidar_svm_core PROPERTIES POSITION_INDEPENDENT_CODE ON
-                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+pnlidar_core_library(pnlidar_svm_core)
 
 pnlidar_add_plugin(classifiers_svm SOURCES svm_stage.cpp LIBRARIES pnlidar_svm_core pnlidar::classifier_common)
 

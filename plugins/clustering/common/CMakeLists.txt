@@ -10,14 +10,10 @@ add_library(pnlidar_clustering_core STATIC
   src/clusterers.cpp)
 add_library(pnlidar::clustering_core ALIAS pnlidar_clustering_core)
 target_include_directories(pnlidar_clustering_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
-target_compile_features(pnlidar_clustering_core PUBLIC cxx_std_20)
 # The distance rule must round exactly as FLANN's float code (no fused multiply-add), in the
 # library and in every file that includes types.h.
 target_compile_options(pnlidar_clustering_core PUBLIC -ffp-contract=off PRIVATE -Wall -Wextra)
-set_target_properties(pnlidar_clustering_core PROPERTIES
-  POSITION_INDEPENDENT_CODE ON
-  CXX_VISIBILITY_PRESET hidden
-  VISIBILITY_INLINES_HIDDEN ON)
+pnlidar_core_library(pnlidar_clustering_core)
 
 # PCL's config searches every optional dependency of its modules (VTK, Qt, OpenNI, ...);
 # none is needed here (as in plugins/io/pcd). pcl_io is only for the tests and benchmarks
@@ -32,10 +28,7 @@ add_library(pnlidar::clustering_pcl ALIAS pnlidar_clustering_pcl)
 target_link_libraries(pnlidar_clustering_pcl
   PUBLIC pnlidar_clustering_core
   PRIVATE pcl_segmentation pcl_search pcl_kdtree pcl_common)
-set_target_properties(pnlidar_clustering_pcl PROPERTIES
-  POSITION_INDEPENDENT_CODE ON
-  CXX_VISIBILITY_PRESET hidden
-  VISIBILITY_INLINES_HIDDEN ON)
+pnlidar_core_library(pnlidar_clustering_pcl)
 
 set(_clustering_shared_data "${PROJECT_SOURCE_DIR}/../shared/data")
 cmake_path(NORMAL_PATH _clustering_shared_data)

@@ -17,13 +17,10 @@ add_library(pnlidar_depth_core STATIC core/depth_clusterer.cpp)
 target_link_libraries(pnlidar_depth_core PUBLIC pnlidar::range_image)
 
 foreach(_core IN ITEMS pnlidar_range_image pnlidar_depth_core)
-  set_target_properties(${_core} PROPERTIES
-    POSITION_INDEPENDENT_CODE ON
-    CXX_VISIBILITY_PRESET hidden
-    VISIBILITY_INLINES_HIDDEN ON)
+  pnlidar_core_library(${_core})
   # No errno from sqrt and no FP traps: sqrt is one instruction and selects need no branch,
   # so the projection loop vectorises.
-  target_compile_options(${_core} PRIVATE -Wall -Wextra -fno-math-errno -fno-trapping-math)
+  target_compile_options(${_core} PRIVATE -fno-math-errno -fno-trapping-math)
 endforeach()
 
 pnlidar_add_plugin(clustering_depth SOURCES depth_stage.cpp LIBRARIES pnlidar_depth_core pnlidar::range_image_stage)

@@ -8,11 +8,7 @@ endif()
 add_library(pnlidar_run_core STATIC core/scan_line_run.cpp)
 target_include_directories(pnlidar_run_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core")
 target_link_libraries(pnlidar_run_core PUBLIC pnlidar::range_image)
-target_compile_options(pnlidar_run_core PRIVATE -Wall -Wextra)
-set_target_properties(pnlidar_run_core PROPERTIES
-  POSITION_INDEPENDENT_CODE ON
-  CXX_VISIBILITY_PRESET hidden
-  VISIBILITY_INLINES_HIDDEN ON)
+pnlidar_core_library(pnlidar_run_core)
 
 pnlidar_add_plugin(clustering_run SOURCES run_stage.cpp LIBRARIES pnlidar_run_core pnlidar::range_image_stage)
 

@@ -7,8 +7,7 @@ add_library(pnlidar_classification_score STATIC
 add_library(pnlidar::classification_score ALIAS pnlidar_classification_score)
 target_include_directories(pnlidar_classification_score PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core")
 target_link_libraries(pnlidar_classification_score PRIVATE fmt::fmt)
-set_target_properties(pnlidar_classification_score PROPERTIES POSITION_INDEPENDENT_CODE ON
-                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+pnlidar_core_library(pnlidar_classification_score)
 
 # Framework-side helpers for the stages that score detections (this one, eval.learning).
 add_library(pnlidar_classification_stage_support INTERFACE)
@@ -22,8 +21,7 @@ target_include_directories(pnlidar_classification_pr_plot PUBLIC "${CMAKE_CURREN
 target_link_libraries(pnlidar_classification_pr_plot
                       PUBLIC pnlidar_classification_score
                       PRIVATE pnlidar::opencv_imgproc pnlidar::opencv_imgcodecs)
-set_target_properties(pnlidar_classification_pr_plot PROPERTIES POSITION_INDEPENDENT_CODE ON
-                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+pnlidar_core_library(pnlidar_classification_pr_plot)
 
 pnlidar_add_plugin(eval_classification SOURCES classification_stage.cpp
                    LIBRARIES pnlidar_classification_stage_support pnlidar_classification_pr_plot)

@@ -6,10 +6,7 @@ add_library(pnlidar_learning_eval_core STATIC
   core/stability.cpp core/cluster_truth.cpp core/round_tally.cpp core/held_out_set.cpp)
 target_include_directories(pnlidar_learning_eval_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core")
 target_link_libraries(pnlidar_learning_eval_core PUBLIC pnlidar::classification_score)
-target_compile_features(pnlidar_learning_eval_core PUBLIC cxx_std_20)
-target_compile_options(pnlidar_learning_eval_core PRIVATE -Wall -Wextra)
-set_target_properties(pnlidar_learning_eval_core PROPERTIES POSITION_INDEPENDENT_CODE ON
-                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+pnlidar_core_library(pnlidar_learning_eval_core)
 
 pnlidar_add_plugin(eval_learning SOURCES learning_stage.cpp learning_contract.cpp learning_report.cpp
                    LIBRARIES pnlidar_learning_eval_core pnlidar::classification_stage_support)

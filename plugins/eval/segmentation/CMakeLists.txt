@@ -1,7 +1,6 @@
 add_library(pnlidar_segmentation_score STATIC segmentation_score.cpp)
 target_include_directories(pnlidar_segmentation_score PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-set_target_properties(pnlidar_segmentation_score PROPERTIES POSITION_INDEPENDENT_CODE ON
-                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+pnlidar_core_library(pnlidar_segmentation_score)
 
 pnlidar_add_plugin(eval_segmentation SOURCES segmentation_stage.cpp LIBRARIES pnlidar_segmentation_score)
 

@@ -4,8 +4,7 @@
 add_library(pnlidar_tracking_score STATIC core/clear_mot.cpp)
 target_include_directories(pnlidar_tracking_score PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(pnlidar_tracking_score PUBLIC pnlidar::assignment)
-set_target_properties(pnlidar_tracking_score PROPERTIES POSITION_INDEPENDENT_CODE ON
-                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+pnlidar_core_library(pnlidar_tracking_score)
 
 pnlidar_add_plugin(eval_tracking SOURCES tracking_stage.cpp LIBRARIES pnlidar_tracking_score)
 

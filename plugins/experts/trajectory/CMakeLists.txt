@@ -1,9 +1,7 @@
 # experts.p, experts.n, experts.random: samples from tracked trajectories.
 add_library(pnlidar_trajectory_expert_core STATIC core/trajectory_rules.cpp core/trajectory_expert.cpp)
 target_include_directories(pnlidar_trajectory_expert_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_compile_features(pnlidar_trajectory_expert_core PUBLIC cxx_std_20)
-set_target_properties(pnlidar_trajectory_expert_core PROPERTIES POSITION_INDEPENDENT_CODE ON
-                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+pnlidar_core_library(pnlidar_trajectory_expert_core)
 
 pnlidar_add_plugin(experts_trajectory
   SOURCES plugin.cpp expert_stages.cpp random_stage.cpp stage_support.cpp

@@ -1,9 +1,7 @@
 # experts.truth: training samples labelled from ground truth.
 add_library(pnlidar_truth_expert_core STATIC core/truth_labels.cpp core/sample_picker.cpp)
 target_include_directories(pnlidar_truth_expert_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_compile_features(pnlidar_truth_expert_core PUBLIC cxx_std_20)
-set_target_properties(pnlidar_truth_expert_core PROPERTIES POSITION_INDEPENDENT_CODE ON
-                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+pnlidar_core_library(pnlidar_truth_expert_core)
 
 pnlidar_add_plugin(experts_truth SOURCES truth_stage.cpp LIBRARIES pnlidar_truth_expert_core)
 

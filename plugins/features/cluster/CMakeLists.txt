@@ -9,12 +9,7 @@ add_library(pnlidar_cluster_features_core STATIC
   core/src/slices.cpp)
 add_library(pnlidar::cluster_features_core ALIAS pnlidar_cluster_features_core)
 target_include_directories(pnlidar_cluster_features_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core/include")
-target_compile_features(pnlidar_cluster_features_core PUBLIC cxx_std_20)
-target_compile_options(pnlidar_cluster_features_core PRIVATE -Wall -Wextra)
-set_target_properties(pnlidar_cluster_features_core PROPERTIES
-  POSITION_INDEPENDENT_CODE ON
-  CXX_VISIBILITY_PRESET hidden
-  VISIBILITY_INLINES_HIDDEN ON)
+pnlidar_core_library(pnlidar_cluster_features_core)
 
 pnlidar_add_plugin(features_cluster SOURCES cluster_stage.cpp LIBRARIES pnlidar::cluster_features_core)
 

@@ -9,10 +9,7 @@ add_library(pnlidar_ground_angle_core STATIC core/angle_ground.cpp)
 target_include_directories(pnlidar_ground_angle_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core")
 target_link_libraries(pnlidar_ground_angle_core PUBLIC pnlidar::range_image)
 target_compile_options(pnlidar_ground_angle_core PRIVATE -Wall -Wextra -fno-math-errno -fno-trapping-math)
-set_target_properties(pnlidar_ground_angle_core PROPERTIES
-  POSITION_INDEPENDENT_CODE ON
-  CXX_VISIBILITY_PRESET hidden
-  VISIBILITY_INLINES_HIDDEN ON)
+pnlidar_core_library(pnlidar_ground_angle_core)
 
 pnlidar_add_plugin(filters_ground_angle SOURCES ground_angle_stage.cpp LIBRARIES pnlidar_ground_angle_core)
 

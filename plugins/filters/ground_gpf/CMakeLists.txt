@@ -2,12 +2,7 @@
 add_library(pnlidar_ground_gpf_core STATIC core/ground_plane_fit.cpp)
 target_include_directories(pnlidar_ground_gpf_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core")
 target_link_libraries(pnlidar_ground_gpf_core PRIVATE Eigen3::Eigen)
-target_compile_features(pnlidar_ground_gpf_core PUBLIC cxx_std_20)
-target_compile_options(pnlidar_ground_gpf_core PRIVATE -Wall -Wextra)
-set_target_properties(pnlidar_ground_gpf_core PROPERTIES
-  POSITION_INDEPENDENT_CODE ON
-  CXX_VISIBILITY_PRESET hidden
-  VISIBILITY_INLINES_HIDDEN ON)
+pnlidar_core_library(pnlidar_ground_gpf_core)
 
 pnlidar_add_plugin(filters_ground_gpf SOURCES ground_gpf_stage.cpp LIBRARIES pnlidar_ground_gpf_core)
 

@@ -8,11 +8,7 @@ add_library(pnlidar_kitti_core STATIC
   core/kitti_velodyne.cpp)
 target_include_directories(pnlidar_kitti_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(pnlidar_kitti_core PUBLIC Eigen3::Eigen PRIVATE pnlidar::io_common)
-target_compile_features(pnlidar_kitti_core PUBLIC cxx_std_20)
-set_target_properties(pnlidar_kitti_core PROPERTIES
-  POSITION_INDEPENDENT_CODE ON
-  CXX_VISIBILITY_PRESET hidden
-  VISIBILITY_INLINES_HIDDEN ON)
+pnlidar_core_library(pnlidar_kitti_core)
 
 pnlidar_add_plugin(io_kitti
   SOURCES kitti_plugin.cpp kitti_source_stage.cpp kitti_label_sink_stage.cpp

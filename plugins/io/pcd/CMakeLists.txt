@@ -20,11 +20,7 @@ add_library(pnlidar_pcd_core STATIC
   core/pcd_write.cpp)
 target_include_directories(pnlidar_pcd_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(pnlidar_pcd_core PRIVATE pcl_io pcl_common pnlidar::io_common)
-target_compile_features(pnlidar_pcd_core PUBLIC cxx_std_20)
-set_target_properties(pnlidar_pcd_core PROPERTIES
-  POSITION_INDEPENDENT_CODE ON
-  CXX_VISIBILITY_PRESET hidden
-  VISIBILITY_INLINES_HIDDEN ON)
+pnlidar_core_library(pnlidar_pcd_core)
 
 pnlidar_add_plugin(io_pcd
   SOURCES pcd_plugin.cpp pcd_source_stage.cpp pcd_sink_stage.cpp

@@ -14,10 +14,7 @@ add_library(pnlidar_velodyne_core STATIC
   core/src/ros1_messages.cpp
   core/src/udp_frame.cpp)
 target_include_directories(pnlidar_velodyne_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core/include")
-target_compile_features(pnlidar_velodyne_core PUBLIC cxx_std_20)
-target_compile_options(pnlidar_velodyne_core PRIVATE -Wall -Wextra)
-set_target_properties(pnlidar_velodyne_core PROPERTIES POSITION_INDEPENDENT_CODE ON
-                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+pnlidar_core_library(pnlidar_velodyne_core)
 if(TARGET yaml-cpp::yaml-cpp)
   target_link_libraries(pnlidar_velodyne_core PRIVATE yaml-cpp::yaml-cpp)
 else()

@@ -5,16 +5,12 @@
 add_library(pnlidar_sample_files STATIC core/src/sample_files.cpp core/src/origins.cpp)
 add_library(pnlidar::sample_files ALIAS pnlidar_sample_files)
 target_include_directories(pnlidar_sample_files PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core/include")
-target_compile_features(pnlidar_sample_files PUBLIC cxx_std_20)
 target_link_libraries(pnlidar_sample_files PRIVATE nlohmann_json::nlohmann_json)
-set_target_properties(pnlidar_sample_files PROPERTIES POSITION_INDEPENDENT_CODE ON
-                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+pnlidar_core_library(pnlidar_sample_files)
 
 add_library(pnlidar_batch_learning_core STATIC core/round_schedule.cpp)
 target_include_directories(pnlidar_batch_learning_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_compile_features(pnlidar_batch_learning_core PUBLIC cxx_std_20)
-set_target_properties(pnlidar_batch_learning_core PROPERTIES POSITION_INDEPENDENT_CODE ON
-                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+pnlidar_core_library(pnlidar_batch_learning_core)
 
 pnlidar_add_plugin(learning_batch SOURCES batch_stage.cpp sample_recorder.cpp
                    LIBRARIES pnlidar_batch_learning_core pnlidar::sample_files)

@@ -3,12 +3,7 @@
 add_library(pnlidar_assignment STATIC src/assignment.cpp)
 add_library(pnlidar::assignment ALIAS pnlidar_assignment)
 target_include_directories(pnlidar_assignment PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
-target_compile_features(pnlidar_assignment PUBLIC cxx_std_20)
-target_compile_options(pnlidar_assignment PRIVATE -Wall -Wextra)
-set_target_properties(pnlidar_assignment PROPERTIES
-  POSITION_INDEPENDENT_CODE ON
-  CXX_VISIBILITY_PRESET hidden
-  VISIBILITY_INLINES_HIDDEN ON)
+pnlidar_core_library(pnlidar_assignment)
 
 if(PNLIDAR_BUILD_TESTS)
   # Hungarian and greedy against exhaustive search and the greedy rule spelled out.

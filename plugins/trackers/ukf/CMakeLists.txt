@@ -9,12 +9,7 @@ add_library(pnlidar_ukf_tracker_core STATIC
 add_library(pnlidar::ukf_tracker_core ALIAS pnlidar_ukf_tracker_core)
 target_include_directories(pnlidar_ukf_tracker_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core")
 target_link_libraries(pnlidar_ukf_tracker_core PUBLIC pnlidar::assignment Eigen3::Eigen)
-target_compile_features(pnlidar_ukf_tracker_core PUBLIC cxx_std_20)
-target_compile_options(pnlidar_ukf_tracker_core PRIVATE -Wall -Wextra)
-set_target_properties(pnlidar_ukf_tracker_core PROPERTIES
-  POSITION_INDEPENDENT_CODE ON
-  CXX_VISIBILITY_PRESET hidden
-  VISIBILITY_INLINES_HIDDEN ON)
+pnlidar_core_library(pnlidar_ukf_tracker_core)
 
 pnlidar_add_plugin(trackers_ukf SOURCES ukf_tracker_stage.cpp LIBRARIES pnlidar::ukf_tracker_core)
 

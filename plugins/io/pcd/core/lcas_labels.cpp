@@ -64,7 +64,7 @@ std::vector<LcasLabel> read_lcas_labels(const std::filesystem::path& file) {
 std::string format_lcas_label(const LcasLabel& l) {
   std::string s = l.cls;
   for (const auto* a : {&l.centroid, &l.min, &l.max})
-    for (float v : *a) s += " " + six_digits(v);
+    for (float v : *a) s.append(" ").append(six_digits(v));
   s += l.visibility == 0 ? " 0" : " 1";
   return s;
 }

@@ -28,7 +28,7 @@ std::string encode_pcd_binary(const Scan& scan) {
   std::size_t step = 16;
   auto add = [&](const char* name, int size, char type) {
     fields += std::string(" ") + name;
-    sizes += " " + std::to_string(size);
+    sizes.append(" ").append(std::to_string(size));
     types += std::string(" ") + type;
     counts += " 1";
     step += std::size_t(size);
