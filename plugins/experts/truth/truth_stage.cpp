@@ -121,6 +121,7 @@ class TruthExpert : public Stage {
   }
 
   void process(FrameContext& f) override {
+    ++processed_;
     const auto& features = f.in<FeatureMatrix>("features");
     const auto& truth = f.in<GroundTruth>("truth");
     const std::uint64_t seq = features.header.sequence;
@@ -139,7 +140,8 @@ class TruthExpert : public Stage {
   }
 
   void close(StageContext& ctx) override {
-    if (uniform_ && !emitted_)
+    // A run that never got to a frame (another stage failed to open) has nothing to say here.
+    if (uniform_ && !emitted_ && processed_ > 0)
       ctx.log().warn("the uniform sample was never emitted: no frame reached sequence {} (labelled {} frames)",
                      emit_at_, frames_);
   }
@@ -319,6 +321,7 @@ class TruthExpert : public Stage {
   bool emitted_ = false;
   std::optional<std::uint64_t> emitted_at_;
   std::uint64_t frames_ = 0, eligible_positives_ = 0, eligible_negatives_ = 0;
+  std::uint64_t processed_ = 0;  // process() calls, labelled or not
   std::uint64_t emitted_positives_ = 0, emitted_negatives_ = 0, batches_ = 0;
   // Reused between frames.
   std::vector<experts::TruthObject> objects_;
