@@ -55,3 +55,7 @@ add_test(NAME tools.classification_report
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/tools/classification_report_test.sh" "$<TARGET_FILE:pnlidar>"
                  "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/classification_report")
 set_tests_properties(tools.classification_report PROPERTIES TIMEOUT 120)
+add_test(NAME tools.learning_report
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/tools/learning_report_test.sh" "$<TARGET_FILE:pnlidar>"
+                 "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/learning_report")
+set_tests_properties(tools.learning_report PROPERTIES TIMEOUT 120)

@@ -8,6 +8,10 @@
                                                  PR curves of each online run's first and last round against
                                                  the offline classifier (Fig. 15)
   learning_report.py summary <run dir>           the rounds, then how far the last classifier beats the first
+  learning_report.py true-samples <run dir> -o f.libsvm [--strict]
+                                                 the learner's samples minus those the truth says are wrong
+                                                 (needs eval.learning's sample_log): train on them with
+                                                 `pnlidar train` to see what perfect experts would have given
 
 A run dir is what `pnlidar run <pipeline> --output <dir>` wrote: metrics.json, run.json and, per
 eval.learning stage, <stage>_round_<k>_pr.csv. Plots need python3-matplotlib (Debian).
@@ -80,6 +84,12 @@ def scored_rounds(m):
     return [r for r in m.get("rounds", []) if r.get("ap") is not None]
 
 
+def simulated_scenes(run):
+    """The (scenario file, idle motion) of each simulator source: runs with equal ones saw the same world."""
+    return sorted((os.path.basename(str(s.get("params", {}).get("scenario"))), str(s.get("params", {}).get("idle_motion")))
+                  for s in stages_of_type(run, "sources.simulator"))
+
+
 def fig15(paths, offline, png, title):
     try:
         import matplotlib
@@ -89,13 +99,15 @@ def fig15(paths, offline, png, title):
         sys.exit("matplotlib is missing: apt-get install python3-matplotlib")
     fig, axes = plt.subplots(1, len(paths), figsize=(5.2 * len(paths), 4.6), squeeze=False)
     offline_curve = None
+    offline_scenes = None
     if offline:
-        _, metrics = load_run(offline)
+        offline_run, metrics = load_run(offline)
+        offline_scenes = simulated_scenes(offline_run)
         for name, m in metrics.items():
             if isinstance(m, dict) and m.get("kind") == "classification" and name == "classification":
                 offline_curve = (read_curve(os.path.join(offline, f"{name}_pr.csv")), m)
     for ax, path in zip(axes[0], paths):
-        _, found = learning_stages(path)
+        run, found = learning_stages(path)
         name, m = found[0]
         done = scored_rounds(m)
         if not done:
@@ -104,7 +116,8 @@ def fig15(paths, offline, png, title):
             curve = os.path.join(path, f"{name}_round_{r['round']}_pr.csv")
             recall, precision = read_curve(curve)
             ax.plot(recall, precision, style, label=f"online, round {r['round']}: AP {r['ap']:.3f}")
-        if offline_curve:
+        # The offline classifier was scored on its own scans: drawn only beside runs of the same scene.
+        if offline_curve and simulated_scenes(run) == offline_scenes:
             (recall, precision), om = offline_curve
             ax.plot(recall, precision, ":", label=f"offline, 1,000 labels: AP {om['ap']:.3f}")
         ax.set_title(os.path.basename(os.path.normpath(path)))
@@ -129,10 +142,52 @@ def summary(path):
             print(f"{name}: fewer than two rounds were scored; nothing to compare")
             continue
         first, last = done[0], done[-1]
-        print(f"\n{name}: AP {first['ap']:.3f} after round {first['round']} -> {last['ap']:.3f} after round "
-              f"{last['round']} ({last['ap'] - first['ap']:+.3f}); F1 {num(first.get('f1'))} -> {num(last.get('f1'))}; "
-              f"trained on {last.get('positives')} positives and {last.get('negatives')} negatives, "
-              f"{num(first.get('positives'))} + {num(first.get('negatives'))} of them labelled by hand")
+        gain = last["ap"] - first["ap"]
+        verdict = "beats" if gain > 0 else "falls short of"
+        print(f"\n{name}: the final classifier (round {last['round']}, {last.get('positives')} + "
+              f"{last.get('negatives')} samples) {verdict} the initial one (round {first['round']}, "
+              f"{num(first.get('positives'))} + {num(first.get('negatives'))} labelled by hand) by "
+              f"{abs(gain):.3f} AP: {first['ap']:.3f} -> {last['ap']:.3f}; F1 {num(first.get('f1'))} -> "
+              f"{num(last.get('f1'))}")
+
+
+def true_samples(path, out, strict):
+    """Keeps the hand labels and the expert samples that eval.learning's sample log found true."""
+    run, _ = learning_stages(path)
+    learners = stages_of_type(run, "learning.")
+    logs = [f for f in os.listdir(path) if f.endswith("_samples.csv")]
+    if len(learners) != 1 or len(logs) != 1:
+        sys.exit(f"{path}: needs one learning.* stage and one <stage>_samples.csv "
+                 f"(run with --set <eval.learning stage>.sample_log=true); found {len(learners)} and {logs}")
+    rows_path = os.path.join(path, "samples", learners[0]["name"] + ".libsvm")
+    origins_path = os.path.join(path, "samples", learners[0]["name"] + ".origins.csv")
+    verdict = {}
+    with open(os.path.join(path, logs[0])) as f:
+        for r in csv.DictReader(f):
+            check = r["check"]
+            # Strict: a negative that overlaps a person at all (a part of one) is not true.
+            if strict and check == "true" and int(r["label"]) < 0 and float(r.get("human_iou") or 0) > 0:
+                check = "part_of_person"
+            verdict[(r["port"][0], r["sequence"], r["cluster"])] = check
+    with open(rows_path) as f:
+        rows = f.read().splitlines()
+    with open(origins_path) as f:
+        origins = list(csv.DictReader(f))
+    if len(rows) != len(origins):
+        sys.exit(f"{rows_path}: {len(rows)} rows but {len(origins)} origins")
+    kept, counts = [], {}
+    for row, o in zip(rows, origins):
+        check = "true" if o["expert"] == "truth" else verdict.get((o["expert"][:1], o["sequence"], o["cluster"]), "unlogged")
+        counts[(o["expert"], check)] = counts.get((o["expert"], check), 0) + 1
+        if check == "true":
+            kept.append(row)
+    with open(out, "w") as f:
+        f.write("\n".join(kept) + "\n")
+    with open(rows_path + ".json") as f, open(out + ".json", "w") as g:
+        g.write(f.read())
+    for (expert, check), n in sorted(counts.items()):
+        print(f"{expert:>8} {check:<12} {n}")
+    print(f"wrote {out}: {len(kept)} of {len(rows)} samples")
 
 
 def main():
@@ -141,6 +196,10 @@ def main():
     sub.add_parser("rounds").add_argument("run")
     sub.add_parser("summary").add_argument("run")
     sub.add_parser("table5").add_argument("runs", nargs="+")
+    t = sub.add_parser("true-samples")
+    t.add_argument("run")
+    t.add_argument("-o", "--output", required=True)
+    t.add_argument("--strict", action="store_true", help="also leave out negatives that overlap a person at all")
     p = sub.add_parser("fig15")
     p.add_argument("runs", nargs="+")
     p.add_argument("--offline", help="a run of pipelines/classification/offline_svm.yaml")
@@ -153,6 +212,8 @@ def main():
         summary(a.run)
     elif a.command == "table5":
         table5(a.runs)
+    elif a.command == "true-samples":
+        true_samples(a.run, a.output, a.strict)
     else:
         fig15(a.runs, a.offline, a.png, a.title)
 

@@ -5,7 +5,10 @@ description: >
   5 negative labelled samples of the first scans of atrium_stationary, then learns from its own
   tracker through the P-N experts, retrained every 100 new positives and 100 new negatives up to
   11 trainings (1,005 + 1,005 samples). Every round's model is scored on the 50 held-out scans of
-  the offline baseline (pipelines/classification/offline_svm.yaml).
+  the offline baseline (pipelines/learning/offline_fidgeting.yaml). The standing and sitting
+  people fidget (shift, step, turn, gesture), as the N-expert's premise expects of people; with
+  --set source.idle_motion=sway they stand stiller than the furniture (docs/learning.md). As the
+  authors' online detector, every training chooses C and gamma by cross validation.
 seed: 2020
 execution: {deterministic: true, workers: 1}
 stages:
@@ -14,6 +17,7 @@ stages:
     params:
       scenario: ../scenarios/atrium_stationary.yaml
       segments: [[0, 7000, 1], [7200, 50, 96]]   # learn on ~12 minutes at 10 Hz, then the held-out scans
+      idle_motion: fidget
   - name: ground
     type: filters.ground_z
     inputs: {cloud: source.cloud}
@@ -31,7 +35,7 @@ stages:
   - name: classify
     type: classifiers.svm
     inputs: {features: features.features}
-    params: {model_lag: 10}          # a round trains beside the next 10 frames, then is used
+    params: {model_lag: 10, grid_search: true}   # a round trains beside the next 10 frames, then is used
   - name: track
     type: trackers.ukf
     inputs: {clusters: candidates.clusters}

@@ -40,9 +40,13 @@ stages:
   - name: p_expert
     type: experts.p
     inputs: {tracks: track.tracks, detections: classify.detections}
+  # The classifier's false positives here are furniture 20-27 m away, where the tracker's
+  # position variance (bearing noise 0.01 rad) is above the authors' 0.02 m2: with it, eq. 13
+  # never accepts them and no round is ever trained. The paper tuned these bounds per experiment.
   - name: n_expert
     type: experts.n
     inputs: {tracks: track.tracks, detections: classify.detections}
+    params: {max_variance: 0.1}
   - name: learner
     type: learning.batch
     inputs: {initial: seed_labels.samples, positive: p_expert.samples, negative: n_expert.samples}

@@ -1,6 +1,9 @@
 // classifiers.svm: C-SVC with an RBF kernel and Platt probabilities (LIBSVM), the paper's
 // human classifier (Sec. 5.1), predicted densely (core/dense_rbf_svm.h).
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -51,6 +54,7 @@ class SvmBackend final : public classifiers::ClassifierBackend {
     params_.C = p.get<double>("C");
     params_.gamma = p.get<double>("gamma");
     grid_ = p.get<bool>("grid_search");
+    grid_min_samples_ = std::size_t(p.get<std::int64_t>("grid_min_samples"));
     spec_ = grid_spec(p);
   }
 
@@ -58,8 +62,14 @@ class SvmBackend final : public classifiers::ClassifierBackend {
                                                   std::stop_token stop) const override {
     auto problem = std::make_shared<const classify::LibsvmProblem>(rows.scaled, rows.labels, rows.dimension);
     classify::SvmParams params = params_;
-    nlohmann::json facts = {{"grid_search", grid_}};
-    if (grid_) {
+    // Cross validation over a handful of samples picks cells at random: the fixed C and gamma
+    // serve until both classes have enough rows.
+    const std::size_t positives = std::size_t(std::count_if(rows.labels.begin(), rows.labels.end(), [](auto l) { return l > 0; }));
+    const std::size_t smaller = std::min(positives, rows.labels.size() - positives);
+    const bool grid = grid_ && smaller >= grid_min_samples_;
+    nlohmann::json facts = {{"grid_search", grid}};
+    if (grid_ && !grid) facts["grid_skipped"] = fmt::format("{} rows in the smaller class, below grid_min_samples", smaller);
+    if (grid) {
       const classify::GridResult g = classify::grid_search(*problem, params, spec_, classify::mix_seed(rows.seed, 1),
                                                            [&] { return stop.stop_requested(); });
       params.C = g.C;
@@ -85,6 +95,7 @@ class SvmBackend final : public classifiers::ClassifierBackend {
  private:
   classify::SvmParams params_;
   bool grid_ = false;
+  std::size_t grid_min_samples_ = 0;
   classify::GridSpec spec_;
 };
 
@@ -104,6 +115,8 @@ class SvmStage : public classifiers::ClassifierStage {
         .doc("[begin, end, step] of log2 C in the grid (end included)");
     c.param("grid_log2_gamma", std::vector<double>{3, -15, -2}).length(3, 3)
         .doc("[begin, end, step] of log2 gamma in the grid (end included)");
+    c.param<std::int64_t>("grid_min_samples", 20).at_least(0)
+        .doc("the grid runs only when both classes have at least this many training rows; below, C and gamma as given");
     c.param<std::int64_t>("grid_folds", 5).range(2, 20).doc("cross-validation folds of the grid search");
     c.param<std::int64_t>("grid_threads", 2).range(1, 64)
         .doc("threads of the grid search, inside the training task");

@@ -56,6 +56,10 @@ void declare_learning_evaluator(Contract& c) {
       .at_least(0)
       .unit("m")
       .doc("[min, max] horizontal range of the held-out humans scored, others ignored; max 0 = no limit");
+  c.param<bool>("sample_log", false)
+      .doc(
+          "write <stage>_samples.csv: every expert sample with its round, frame, cluster, track and verdict against "
+          "the truth");
   c.param("unclustered", "ignored")
       .choices({"missed", "ignored"})
       .doc(

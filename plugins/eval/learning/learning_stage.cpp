@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <vector>
@@ -69,6 +71,7 @@ class LearningEvaluator : public Stage {
     model_ = ctx.resource<ClassifierModel>("model");
     training_ = ctx.resource<TrainingSet>("training_set");
     if (has_test_) plan_test_set(ctx);
+    if (p.get<bool>("sample_log") && !output_dir_.empty()) open_sample_log(ctx);
   }
 
   void process(FrameContext& f) override {
@@ -86,7 +89,6 @@ class LearningEvaluator : public Stage {
     if (!test_frame && held_out_.frames() > 0) test_complete_ = true;  // the held-out segment comes first
     label_clusters(det, truth, !test_frame || count_test_frames_);
     if (test_frame) store_test_frame(f, det, truth);
-    // Samples count toward the round in which they arrive.
     check_samples(f, "p_samples", det.model_round);
     check_samples(f, "n_samples", det.model_round);
     note_model();
@@ -103,6 +105,7 @@ class LearningEvaluator : public Stage {
         ctx.log().warn("no held-out frame arrived: {} model(s) not scored", pending_.size());
       }
     }
+    if (sample_log_.is_open()) sample_log_.close();
     if (output_dir_.empty()) return;
     for (const auto& [round, r] : rounds_)
       if (r.test)
@@ -200,8 +203,14 @@ class LearningEvaluator : public Stage {
     const bool rows = det.features != nullptr;
     for (std::size_t k = 0; k < det.size(); ++k) {
       eval::ClusterMemo m;
-      m.label = eval::true_label(axis_box(det.clusters->boxes[k]), objects_, min_iou_);
+      const eval::AxisBox box = axis_box(det.clusters->boxes[k]);
+      m.label = eval::true_label(box, objects_, min_iou_);
+      if (sample_log_.is_open()) {
+        m.human_iou = eval::best_human_iou(box, objects_);
+        m.x = det.clusters->centroids[k][0], m.y = det.clusters->centroids[k][1];
+      }
       m.called_human = det.human[k] != 0;
+      m.round = det.model_round;
       m.has_row = rows;
       if (rows) m.fingerprint = eval::row_fingerprint(det.features->row(k));
       memo.push_back(m);
@@ -252,7 +261,6 @@ class LearningEvaluator : public Stage {
   void check_samples(FrameContext& f, const char* port, std::int64_t round) {
     const auto batch = f.in_ptr<SampleBatch>(port);
     if (!batch) return;
-    eval::RoundTally& tally = rounds_[round].tally;
     const std::size_t n = batch->rows();
     if (batch->values.size() != n * batch->dimension || (!batch->origins.empty() && batch->origins.size() != n))
       throw std::runtime_error(fmt::format("input '{}' (frame {}): {} labels, {} values of dimension {} and {} origins",
@@ -261,16 +269,48 @@ class LearningEvaluator : public Stage {
     for (std::size_t i = 0; i < n; ++i) {
       const int label = batch->labels[i];
       if (batch->origins.empty()) {
-        tally.add_sample(label, {eval::SampleCheck::NoCluster, false});
+        rounds_[round].tally.add_sample(label, {eval::SampleCheck::NoCluster, false});
         continue;
       }
       const SampleOrigin& o = batch->origins[i];
       if (in_test_range(o.sequence)) ++samples_on_test_frames_;
       std::uint32_t fingerprint = 0;
       if (check_rows_) fingerprint = eval::row_fingerprint(batch->row(i));
-      tally.add_sample(
-          label, eval::check_sample(history_, o.sequence, o.cluster, label, check_rows_ ? &fingerprint : nullptr));
+      const eval::SampleVerdict verdict =
+          eval::check_sample(history_, o.sequence, o.cluster, label, check_rows_ ? &fingerprint : nullptr);
+      // A sample corrects (or not) the round that classified its frame; one whose frame is
+      // forgotten counts where it arrived.
+      const std::int64_t its_round = verdict.round.value_or(round);
+      rounds_[its_round].tally.add_sample(label, verdict);
+      if (sample_log_.is_open())
+        sample_log_ << fmt::format("{},{},{},{},{},{},{},{},{},{:.3f},{:.3f},{:.3f}\n", its_round, port,
+                                   batch->header.sequence, o.sequence, o.cluster, o.track, label,
+                                   check_name(verdict.check), int(verdict.correction), verdict.human_iou, verdict.x,
+                                   verdict.y);
     }
+    if (sample_log_.is_open() && !sample_log_.flush())
+      throw std::runtime_error(fmt::format("cannot write {}", sample_log_path_.string()));
+  }
+
+  // Appended as samples arrive, so a killed run keeps what it had checked.
+  void open_sample_log(StageContext& ctx) {
+    sample_log_path_ = output_dir_ / fmt::format("{}_samples.csv", name_);
+    const bool fresh = !ctx.resuming() || !std::filesystem::exists(sample_log_path_);
+    sample_log_.open(sample_log_path_, fresh ? std::ios::trunc : std::ios::app);
+    if (!sample_log_) throw std::runtime_error(fmt::format("cannot open {}", sample_log_path_.string()));
+    if (fresh) sample_log_ << "round,port,frame,sequence,cluster,track,label,check,correction,human_iou,x,y\n";
+  }
+
+  static const char* check_name(eval::SampleCheck c) {
+    switch (c) {
+      case eval::SampleCheck::True: return "true";
+      case eval::SampleCheck::False: return "false";
+      case eval::SampleCheck::Ambiguous: return "ambiguous";
+      case eval::SampleCheck::Forgotten: return "forgotten";
+      case eval::SampleCheck::NoCluster: return "no_cluster";
+      case eval::SampleCheck::RowMismatch: return "row_mismatch";
+    }
+    return "?";
   }
 
   void note_training_set() {
@@ -318,6 +358,8 @@ class LearningEvaluator : public Stage {
 
   std::string name_;
   std::filesystem::path output_dir_;
+  std::filesystem::path sample_log_path_;
+  std::ofstream sample_log_;
   eval::TruthRules truth_rules_;
   double min_iou_ = 0.5;
   bool check_rows_ = true, corrections_only_ = false, has_test_ = false, count_test_frames_ = false;

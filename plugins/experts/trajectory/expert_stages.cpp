@@ -21,6 +21,7 @@ tx::NegativeRules static_tests_from(const Params& p) {
   r.max_variance = p.get<double>("max_variance");
   r.min_duration = p.get<double>("min_duration");
   r.min_entries = std::size_t(p.get<std::int64_t>("min_entries"));
+  r.max_spread = p.get<double>("max_spread");
   return r;
 }
 
@@ -40,6 +41,7 @@ void PositiveExpertStage::declare(Contract& c) {
       .category(Category::Expert);
   declare_ports(c, "positives (+1, expert \"p\"): rows of clusters of earlier or this frame; only non-empty batches");
   declare_max_entries(c);
+  declare_max_track_samples(c, 0);
   declare_motion_tests(c);
   c.param<bool>("require_human", true)
       .doc("a trajectory counts only if at least one of its clusters was classified human, and then only its "
@@ -57,6 +59,7 @@ void NegativeExpertStage::declare(Contract& c) {
       .category(Category::Expert);
   declare_ports(c, "negatives (-1, expert \"n\"): rows of clusters of earlier or this frame; only non-empty batches");
   declare_max_entries(c);
+  declare_max_track_samples(c, 0);
   c.param<double>("max_path", d.max_path)
       .at_least(0)
       .unit("m")
@@ -81,6 +84,11 @@ void NegativeExpertStage::declare(Contract& c) {
       .range(2, 1000000)
       .doc("or the judged entries are the latest this many, whichever needs fewer (the authors judge a track once "
            "it has more than 30 entries)");
+  c.param<double>("max_spread", d.max_spread)
+      .at_least(0)
+      .unit("m")
+      .doc("every judged position lies within this of their mean: the paper's premise that a person is never "
+           "completely still, as a test (0: none, eq. 13 alone)");
 }
 
 template <>
@@ -101,7 +109,8 @@ void TrajectoryExpertStage<K>::open(StageContext& ctx, const Params& p) {
   else
     rules = static_tests_from(p);
   try {
-    expert_.emplace(rules, std::size_t(p.get<std::int64_t>("max_entries")));
+    expert_.emplace(rules, std::size_t(p.get<std::int64_t>("max_entries")),
+                    std::size_t(p.get<std::int64_t>("max_track_samples")));
   } catch (const std::invalid_argument& e) {
     throw ParamError("max_entries", e.what());
   }

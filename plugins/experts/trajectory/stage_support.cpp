@@ -6,6 +6,13 @@
 
 namespace pnlidar::plugins::trajectory {
 
+void declare_max_track_samples(Contract& c, std::int64_t default_value) {
+  c.param<std::int64_t>("max_track_samples", default_value)
+      .at_least(0)
+      .doc("samples one track gives in all (0: no limit). A still object watched for minutes otherwise gives "
+           "thousands of near-copies of one cluster, and one round's quota comes from one object");
+}
+
 void declare_max_entries(Contract& c) {
   c.param<std::int64_t>("max_entries", 600)
       .range(2, 1000000)
@@ -165,7 +172,7 @@ nlohmann::json counters_json(const tx::ExpertCounters& c) {
           {"trajectories_accepted", c.trajectories_accepted},
           {"judgements", c.judgements},
           {"accepted_judgements", c.accepted_judgements},
-          {"failed", {{"path", c.failed_path}, {"speed", c.failed_speed}, {"variance", c.failed_variance}}},
+          {"failed", {{"path", c.failed_path}, {"speed", c.failed_speed}, {"variance", c.failed_variance}, {"spread", c.failed_spread}}},
           {"samples", c.samples},
           {"dropped_entries", c.dropped_entries}};
 }

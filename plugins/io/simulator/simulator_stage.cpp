@@ -54,6 +54,9 @@ class SimulatorSource : public Stage {
         .doc("instead of first_frame/frames: [first, count, stride] rows, e.g. [[0, 600, 10], [7200, 50, 96]]; "
              "each renders count frames first, first + stride, ..., in order, without overlap");
     c.param<std::int64_t>("seed", -1).at_least(-1).doc("noise seed; -1 derives it from the pipeline seed");
+    c.param("idle_motion", "scenario")
+        .choices({"scenario", "sway", "fidget"})
+        .doc("what standing and sitting people do: as the scenario says, a slight sway, or fidgeting");
     c.param("sensor", "").doc("sensor model replacing the scenario's: vlp16, hdl32e, hdl64e, os1-64, os1-128");
   }
 
@@ -96,6 +99,8 @@ class SimulatorSource : public Stage {
         throw ParamError("sensor", e.what());
       }
     }
+    if (const std::string motion = p.get<std::string>("idle_motion"); motion != "scenario")
+      scenario.idle_motion = motion == "fidget" ? sim::IdleMotion::fidget : sim::IdleMotion::sway;
     std::int64_t seed = p.get<std::int64_t>("seed");
     sim_ = std::make_unique<sim::Simulator>(std::move(scenario), seed < 0 ? ctx.seed() : std::uint64_t(seed));
     const std::size_t total = sim_->frame_count();

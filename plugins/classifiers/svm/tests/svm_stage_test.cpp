@@ -154,6 +154,21 @@ TEST(SvmStage, GridSearchChoosesCAndGammaAtEachRound) {
   EXPECT_TRUE(log2g == -3 || log2g == -5 || log2g == -7) << r;
 }
 
+TEST(SvmStage, TooFewSamplesForTheGridKeepTheGivenCAndGamma) {
+  classify::testing::ClassifierPipeline p(svm_pipeline(
+      "{frames: 3, dimension: 3, publish_at: [0], samples: 30, separation: 3}",
+      "{grid_search: true, grid_min_samples: 1000, C: 2, gamma: 0.25, grid_log2_c: [-1, 3, 2], "
+      "grid_log2_gamma: [-3, -7, -2]}"));
+  while (p.next()) {
+  }
+  p.executor().close();
+  const auto r = p.executor().metrics()["classify"]["rounds"][0];
+  EXPECT_EQ(r["grid_search"], false) << r;
+  EXPECT_NE(r["grid_skipped"].get<std::string>().find("below grid_min_samples"), std::string::npos) << r;
+  EXPECT_EQ(r["C"], 2.0);
+  EXPECT_EQ(r["gamma"], 0.25);
+}
+
 TEST(SvmStage, AnEmptyGridFailsValidation) {
   const auto d = StageHarness::validate("type: classifiers.svm\nparams: {grid_log2_c: [0, 10, -1]}");
   EXPECT_NE(d.str().find("the grid would be empty"), std::string::npos) << d.str();

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include "cluster_truth.h"
 
 #include <cstring>
@@ -14,6 +15,13 @@ TrueLabel true_label(const AxisBox& cluster, std::span<const LabelledObject> obj
   }
   if (!(best > min_iou)) return TrueLabel::NonHuman;
   return best_human ? TrueLabel::Human : TrueLabel::Ambiguous;
+}
+
+float best_human_iou(const AxisBox& cluster, std::span<const LabelledObject> objects) {
+  double best = 0;
+  for (const LabelledObject& o : objects)
+    if (o.human) best = std::max(best, box_iou(cluster, o.box));
+  return float(best);
 }
 
 std::uint32_t row_fingerprint(std::span<const float> row) {
@@ -68,12 +76,18 @@ SampleVerdict check_sample(const LabelHistory& history, std::uint64_t sequence, 
   if (!frame) return {SampleCheck::Forgotten, false};
   if (cluster < 0 || std::size_t(cluster) >= frame->size()) return {SampleCheck::NoCluster, false};
   const ClusterMemo& memo = (*frame)[std::size_t(cluster)];
-  if (fingerprint && memo.has_row && *fingerprint != memo.fingerprint) return {SampleCheck::RowMismatch, false};
-  if (memo.label == TrueLabel::Ambiguous) return {SampleCheck::Ambiguous, false};
+  if (fingerprint && memo.has_row && *fingerprint != memo.fingerprint)
+    return {SampleCheck::RowMismatch, false, 0, memo.round, memo.x, memo.y};
+  SampleVerdict v{SampleCheck::True, false, memo.human_iou, memo.round, memo.x, memo.y};
   const bool claims_human = label > 0;
   const bool is_human = memo.label == TrueLabel::Human;
-  if (claims_human != is_human) return {SampleCheck::False, false};
-  return {SampleCheck::True, memo.called_human != is_human};
+  if (memo.label == TrueLabel::Ambiguous)
+    v.check = SampleCheck::Ambiguous;
+  else if (claims_human != is_human)
+    v.check = SampleCheck::False;
+  else
+    v.correction = memo.called_human != is_human;
+  return v;
 }
 
 }  // namespace pnlidar::eval

@@ -4,6 +4,7 @@
 // samples about it, and the check of one sample against that memory. Framework-free.
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <unordered_map>
 #include <vector>
@@ -28,6 +29,9 @@ struct LabelledObject {
 // when its best such overlap is with an ignored object, non-human otherwise. Each cluster is
 // judged alone: two clusters may both be the same person. On a tie a human wins.
 TrueLabel true_label(const AxisBox& cluster, std::span<const LabelledObject> objects, double min_iou);
+// The cluster's best 3-D IoU with a human object (0 when none): tells a part of a person,
+// which `true_label` calls non-human, from background.
+float best_human_iou(const AxisBox& cluster, std::span<const LabelledObject> objects);
 
 // A 32-bit FNV-1a hash of a feature row's bits: a sample whose row differs from the cluster's
 // it claims to come from was not cut from that cluster (a wiring mistake).
@@ -38,6 +42,9 @@ struct ClusterMemo {
   bool called_human = false;  // the classifier's decision in that frame
   bool has_row = false;       // false: the frame carried no features, rows cannot be compared
   std::uint32_t fingerprint = 0;
+  float human_iou = 0;  // best_human_iou
+  std::int64_t round = 0;  // the model_round that classified the frame
+  float x = 0, y = 0;      // the cluster's centroid, sensor frame (kept for the sample log)
 };
 
 // The clusters of the last `capacity` frames, by FrameHeader::sequence. A frame seen again
@@ -81,6 +88,9 @@ struct SampleVerdict {
   // A true sample that corrects the classifier's decision at its frame (a human the
   // classifier called non-human, or the reverse): Kalal's reading of the experts' recall.
   bool correction = false;
+  float human_iou = 0;  // of the cluster, when its frame is remembered
+  std::optional<std::int64_t> round;  // the round that classified its frame, when remembered
+  float x = 0, y = 0;                 // the cluster's centroid, when remembered
   bool verifiable() const {
     return check == SampleCheck::True || check == SampleCheck::False || check == SampleCheck::Ambiguous;
   }

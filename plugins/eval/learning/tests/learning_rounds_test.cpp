@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "learning_run.h"
+#include "pnlidar/testing/scratch_dir.h"
 #include "pnlidar/testing/stage_harness.h"
 
 namespace pnlidar::learning_test {
@@ -123,22 +124,46 @@ TEST(LearningStage, UndefinedRatesAreNull) {
     EXPECT_TRUE(r[k].is_null()) << k;
 }
 
-TEST(LearningStage, FramesBeforeAnyModelAreRoundMinusOneAndSamplesCountWhereTheyArrive) {
+TEST(LearningStage, FramesBeforeAnyModelAreRoundMinusOneAndSamplesCountInTheRoundOfTheirFrame) {
   LearningRun run("{}");
   run.frame(detections(0, -1, {{4, 0, false}, {2, 7, false}}), truth(0, scene()));
-  // The sample about frame 0 arrives once round 0's model is in use: it is round 0's.
-  run.frame(detections(1, 0, {{4, 0, true}}), truth(1, scene()), {{"p", samples(1, +1, {{0, 0}})}});
+  run.frame(detections(1, 0, {{4, 0, false}}), truth(1, scene()));
+  // Both samples arrive once round 0's model is in use. The one about frame 0 corrects the
+  // decision made before any model: it is round -1's, like the miss it corrects.
+  run.frame(detections(2, 0, {{4, 0, true}}), truth(2, scene()),
+            {{"p", samples(2, +1, {{0, 0}, {1, 0}})}});
   const nlohmann::json m = run.metrics();
   ASSERT_EQ(m["rounds"].size(), 2u);
   const nlohmann::json& before = round_of(m, -1);
   EXPECT_EQ(before["beta"], 1);
-  EXPECT_EQ(before["p_samples"], 0);
+  EXPECT_EQ(before["p_samples"], 1);
+  EXPECT_EQ(before["p_corrections"], 1);
   const nlohmann::json& first = round_of(m, 0);
   EXPECT_EQ(first["p_samples"], 1);
   EXPECT_EQ(first["p_true"], 1);
-  EXPECT_EQ(first["p_corrections"], 1);  // the classifier of frame 0 had missed that person
-  EXPECT_EQ(first["beta"], 0);
+  EXPECT_EQ(first["p_corrections"], 1);  // round 0's classifier had missed that person in frame 1
+  EXPECT_EQ(first["beta"], 1);
   EXPECT_EQ(m["overall"]["rounds"], 1);
+}
+
+TEST(LearningStage, TheSampleLogNamesEverySamplesVerdictAndWhereItWas) {
+  pnlidar::testing::ScratchDir out;
+  {
+    LearningRun run("{sample_log: true, history_frames: 2}", out.path());
+    // Frame 0: person A at (4, 0) missed, background at (2, 7) called human.
+    run.frame(detections(0, 0, {{4, 0, false}, {2, 7, true}}), truth(0, scene()));
+    run.frame(detections(1, 1, {{4, 0, true}}), truth(1, scene()),
+              {{"p", samples(1, +1, {{0, 0}})}, {"n", samples(1, -1, {{0, 1}, {0, 0}})}});
+    run.frame(detections(2, 1, {}), truth(2, scene()));
+    run.frame(detections(3, 1, {}), truth(3, scene()), {{"n", samples(3, -1, {{0, 1}})}});  // frame 0 forgotten
+    run.metrics();
+  }
+  EXPECT_EQ(pnlidar::testing::read_text(out.path() / "learn_samples.csv"),
+            "round,port,frame,sequence,cluster,track,label,check,correction,human_iou,x,y\n"
+            "0,p_samples,1,0,0,1,1,true,1,1.000,4.000,0.000\n"
+            "0,n_samples,1,0,1,1,-1,true,1,0.000,2.000,7.000\n"
+            "0,n_samples,1,0,0,1,-1,false,0,1.000,4.000,0.000\n"
+            "1,n_samples,3,0,1,1,-1,forgotten,0,0.000,0.000,0.000\n");
 }
 
 TEST(LearningStage, SamplesAboutForgottenFramesAreUnverifiableNotGuessed) {

@@ -7,8 +7,8 @@
 
 namespace pnlidar::trajectory_experts {
 
-TrajectoryExpert::TrajectoryExpert(Rules rules, std::size_t max_entries)
-    : rules_(std::move(rules)), max_entries_(max_entries) {
+TrajectoryExpert::TrajectoryExpert(Rules rules, std::size_t max_entries, std::size_t max_track_samples)
+    : rules_(std::move(rules)), max_entries_(max_entries), max_track_samples_(max_track_samples) {
   if (max_entries_ < 2) throw std::invalid_argument("max_entries must be at least 2");
   const auto problem = std::visit([](const auto& r) { return r.problem(); }, rules_);
   if (problem) throw std::invalid_argument(*problem);
@@ -80,6 +80,7 @@ void TrajectoryExpert::judge(std::int64_t id, Track& t) {
   counters_.failed_path += (v.failures & kPath) != 0;
   counters_.failed_speed += (v.failures & kSpeed) != 0;
   counters_.failed_variance += (v.failures & kVariance) != 0;
+  counters_.failed_spread += (v.failures & kSpread) != 0;
   counters_.failed_never_human += (v.failures & kNeverHuman) != 0;
   if (!v.accepted) return;
   ++counters_.accepted_judgements;
@@ -87,6 +88,7 @@ void TrajectoryExpert::judge(std::int64_t id, Track& t) {
   t.accepted_once = true;
   const std::size_t end = v.stats.first + v.stats.entries;
   for (std::size_t i = v.stats.first; i < end; ++i) {
+    if (max_track_samples_ != 0 && t.samples >= max_track_samples_) break;
     const TrackEntry& e = t.ring[i];
     const bool take = std::visit(
         [&](const auto& r) {
@@ -103,6 +105,7 @@ void TrajectoryExpert::judge(std::int64_t id, Track& t) {
 void TrajectoryExpert::emit(std::int64_t id, Track& t, std::size_t i) {
   TrackEntry& e = t.ring[i];
   e.emitted = true;
+  ++t.samples;
   samples_.push_back({id, e.sequence, e.cluster});
   const auto row = t.ring.row(i);
   sample_rows_.insert(sample_rows_.end(), row.begin(), row.end());

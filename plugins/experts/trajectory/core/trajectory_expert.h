@@ -28,7 +28,7 @@ struct ExpertCounters {
   std::uint64_t trajectories_accepted = 0;  // tracks accepted at least once
   std::uint64_t judgements = 0, accepted_judgements = 0;
   // Judgements that failed each test (one judgement may fail several).
-  std::uint64_t failed_path = 0, failed_speed = 0, failed_variance = 0, failed_never_human = 0;
+  std::uint64_t failed_path = 0, failed_speed = 0, failed_variance = 0, failed_spread = 0, failed_never_human = 0;
   std::uint64_t samples = 0;
   std::uint64_t dropped_entries = 0;  // oldest entries dropped by the max_entries cap
 };
@@ -37,7 +37,8 @@ class TrajectoryExpert {
  public:
   using Rules = std::variant<PositiveRules, NegativeRules>;
 
-  TrajectoryExpert(Rules rules, std::size_t max_entries);
+  // `max_track_samples`: samples one track id gives in all (0: no limit).
+  TrajectoryExpert(Rules rules, std::size_t max_entries, std::size_t max_track_samples = 0);
 
   // Starts a frame whose feature rows have `dimension` floats (0: no rows are kept).
   void begin_frame(std::uint32_t dimension);
@@ -69,6 +70,7 @@ class TrajectoryExpert {
     bool judged = false, accepted_once = false, accepted_now = false;
     bool added = false, ended = false;
     std::uint64_t seen_frame = 0;
+    std::size_t samples = 0;
   };
 
   void judge(std::int64_t id, Track& t);
@@ -76,6 +78,7 @@ class TrajectoryExpert {
 
   Rules rules_;
   std::size_t max_entries_;
+  std::size_t max_track_samples_;
   std::uint32_t dimension_ = 0;
   std::uint64_t frame_ = 0;
   std::map<std::int64_t, Track> tracks_;  // ordered: samples come out in a fixed order

@@ -10,9 +10,10 @@ TrajectoryStats trajectory_stats(const EntryRing& ring, std::size_t first, std::
   s.first = first;
   s.entries = count;
   if (count == 0) return s;
-  double speed = 0, variance = 0;
+  double speed = 0, variance = 0, mean_x = 0, mean_y = 0;
   for (std::size_t i = first; i < first + count; ++i) {
     const TrackEntry& e = ring[i];
+    mean_x += e.x, mean_y += e.y;
     // The speed is the norm of the velocity (eq. 11), not the authors' |vx + vy|.
     speed += std::hypot(e.vx, e.vy);
     variance += e.variance();
@@ -23,6 +24,9 @@ TrajectoryStats trajectory_stats(const EntryRing& ring, std::size_t first, std::
       s.max_step = std::max(s.max_step, step);
     }
   }
+  mean_x /= double(count), mean_y /= double(count);
+  for (std::size_t i = first; i < first + count; ++i)
+    s.spread = std::max(s.spread, std::hypot(ring[i].x - mean_x, ring[i].y - mean_y));
   s.duration = ring[first + count - 1].stamp - ring[first].stamp;
   s.mean_speed = speed / double(count);
   s.mean_variance = variance / double(count);
@@ -84,6 +88,7 @@ Verdict judge_negative(const EntryRing& ring, const NegativeRules& rules) {
   if ((rules.per_step ? s.max_step : s.path) > rules.max_path) v.failures |= kPath;
   if (s.mean_speed > rules.max_speed) v.failures |= kSpeed;
   if (s.mean_variance > rules.max_variance) v.failures |= kVariance;
+  if (rules.max_spread > 0 && s.spread > rules.max_spread) v.failures |= kSpread;
   v.accepted = v.failures == 0;
   return v;
 }

@@ -20,6 +20,7 @@ struct TrajectoryStats {
   double max_step = 0;       // m: the largest single step r_k (eq. 13 bounds every r_k)
   double mean_speed = 0;     // m/s: mean over the entries of hypot(vx, vy) (eq. 11)
   double mean_variance = 0;  // m^2: mean over the entries of var_x + var_y (eqs. 12, 13)
+  double spread = 0;         // m: the farthest entry from the entries' mean position
 };
 
 TrajectoryStats trajectory_stats(const EntryRing& ring, std::size_t first, std::size_t count);
@@ -31,6 +32,7 @@ enum Failure : std::uint32_t {
   kSpeed = 1u << 2,        // mean speed outside its bounds
   kVariance = 1u << 3,     // mean variance above its bound
   kNeverHuman = 1u << 4,   // P-expert: no cluster of the track was classified human
+  kSpread = 1u << 5,       // N-expert: an entry farther from the mean position than max_spread
 };
 
 struct Verdict {
@@ -64,6 +66,10 @@ struct NegativeRules {
   double max_variance = 0.02;  // m^2: sigma_max^2
   double min_duration = 3.0;   // s
   std::size_t min_entries = 31;  // the authors judge a track once it has more than 30 entries
+  // The paper's premise (Sec. 5.2) made a test: a person, even one standing, is never
+  // *completely* still, so over the window every position stays within max_spread of the
+  // mean. 0: no such bound (eq. 13 alone).
+  double max_spread = 0;
 
   std::optional<std::string> problem() const;
 };

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <optional>
 #include <set>
 
@@ -202,6 +203,20 @@ TEST(NegativeExpert, APersonSwayingThreeCentimetresIsStaticByEq13ButNotByTheTota
   TrajectoryExpert x(total, 600);
   for (std::size_t k = 0; k < 60; ++k) EXPECT_TRUE(step(x, k, {{4, testing::swaying_entry(k, 0.03)}}).empty());
   EXPECT_EQ(x.counters().failed_path, 30u);
+}
+
+TEST(NegativeExpert, ATrackGivesAtMostMaxTrackSamples) {
+  TrajectoryExpert x(NegativeRules{}, 600, 40);
+  std::vector<Emitted> all;
+  for (std::size_t k = 0; k < 100; ++k) {
+    const auto out = step(x, k, {{4, testing::swaying_entry(k, 0.001)}, {5, testing::swaying_entry(k, 0.001)}});
+    all.insert(all.end(), out.begin(), out.end());
+  }
+  std::map<std::int64_t, std::size_t> per_track;
+  for (const Emitted& e : all) ++per_track[e.sample.track];
+  EXPECT_EQ(per_track, (std::map<std::int64_t, std::size_t>{{4, 40}, {5, 40}}));  // 100 each without the cap
+  // The window's 31 clusters first, then one a frame: frames 0-39.
+  EXPECT_EQ(*sequences(all).rbegin(), 39u);
 }
 
 TEST(TrajectoryExpert, RefuseBrokenRules) {

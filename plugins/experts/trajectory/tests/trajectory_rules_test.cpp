@@ -181,6 +181,20 @@ TEST(NegativeRules, AStandingPersonSwayingThreeCentimetresPassesEq13ButNotTheTot
   EXPECT_EQ(judge_negative(ring, rules).failures, kVariance);
 }
 
+TEST(NegativeRules, ASpreadBoundRefusesAPersonWhoIsNotCompletelyStill) {
+  NegativeRules rules;
+  const EntryRing ring = ring_of(swaying(31, 0.03));
+  // 15 of the 31 positions are 3 cm off: the mean is 15/31 of the way, the far side 16/31.
+  const Verdict v = judge_negative(ring, rules);
+  EXPECT_NEAR(v.stats.spread, 0.03 * 16.0 / 31.0, 1e-9);
+  EXPECT_TRUE(v.accepted);  // no bound by default: eq. 13 alone
+  rules.max_spread = 0.02;
+  EXPECT_TRUE(judge_negative(ring, rules).accepted);
+  rules.max_spread = 0.015;
+  EXPECT_EQ(judge_negative(ring, rules).failures, kSpread);
+  EXPECT_TRUE(judge_negative(ring_of(swaying(31, 0.001)), rules).accepted);  // a still object
+}
+
 TEST(NegativeRules, TakeOnlyClustersClassifiedHuman) {
   TrackEntry e = testing::swaying_entry(0, 0, true);
   EXPECT_TRUE(negative_sample(e));

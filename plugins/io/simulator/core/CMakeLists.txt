@@ -52,6 +52,7 @@ if(NOT DEFINED BUILD_TESTING OR BUILD_TESTING)
       tests/allocation_test.cpp
       tests/determinism_test.cpp
       tests/geometry_test.cpp
+      tests/idle_motion_test.cpp
       tests/ground_truth_test.cpp
       tests/path_test.cpp
       tests/scenario_test.cpp

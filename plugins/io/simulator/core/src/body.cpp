@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "pnlidar/sim/rng.hpp"
+
 namespace pnlidar::sim::detail {
 namespace {
 
@@ -140,6 +142,50 @@ PersonPose pose_person(const PersonSpec& person, const PathFollower& path, doubl
   return pose;
 }
 
+namespace {
+
+// A value that holds for a slot of `period` seconds, then eases to the next slot's value over
+// `transition` seconds. `draw(u)` maps a uniform number to a value. Slots start at a
+// per-motion offset, so the motions of one person do not change together.
+template <typename Draw>
+double held_value(std::uint64_t seed, std::uint64_t motion, double time, double period, double transition,
+                  Draw draw) {
+  const std::uint64_t stream = derive_seed(seed, motion);
+  const double shifted = time + period * SplitMix64(stream).uniform(0.0, 1.0);
+  const double slot = std::floor(shifted / period);
+  const auto value_of = [&](double k) {
+    SplitMix64 rng(derive_seed(stream, static_cast<std::uint64_t>(static_cast<std::int64_t>(k) + (1LL << 40))));
+    return draw(rng.uniform(0.0, 1.0));
+  };
+  const double into = shifted - slot * period;
+  const double now = value_of(slot);
+  if (into >= transition) return now;
+  const double before = value_of(slot - 1.0);
+  const double x = into / transition;
+  return before + (now - before) * x * x * (3.0 - 2.0 * x);
+}
+
+}  // namespace
+
+void fidget(const PersonSpec& person, std::uint64_t seed, double time, PersonPose& pose) {
+  if (!pose.present || walks(person.kind)) return;
+  const bool sitting = person.kind == PersonKind::sitting;
+  const auto symmetric = [](double amplitude) { return [amplitude](double u) { return amplitude * (2.0 * u - 1.0); }; };
+  // Turning to look around or to whom they talk to; seated people turn less.
+  pose.heading += held_value(seed, 1, time, 9.0, 1.2, symmetric(sitting ? 0.18 : 0.6));
+  pose.lean = held_value(seed, 2, time, 8.0, 1.0, [&](double u) { return sitting ? -0.04 + 0.14 * u : -0.02 + 0.06 * u; });
+  for (int side = 0; side < 2; ++side)
+    pose.arm_raise[side] = held_value(seed, 3 + std::uint64_t(side), time, 6.0 + side, 0.7,
+                                      [](double u) { return u < 0.7 ? 0.0 : 0.4 + 0.6 * (u - 0.7) / 0.3; });
+  if (sitting) return;
+  // Weight from one foot to the other, and now and then a step to another spot nearby.
+  const double lateral = held_value(seed, 5, time, 5.0, 0.9, symmetric(0.05));
+  const double step_x = held_value(seed, 6, time, 20.0, 1.5, symmetric(0.15));
+  const double step_y = held_value(seed, 7, time, 23.0, 1.5, symmetric(0.15));
+  pose.position.x += step_x - lateral * std::sin(pose.heading);
+  pose.position.y += step_y + lateral * std::cos(pose.heading);
+}
+
 void append_body(const PersonSpec& person, const PersonPose& pose, double time, double sway_phase,
                  const Clothing& clothing, std::vector<Primitive>& out) {
   const Proportions p = proportions(person.height);
@@ -160,7 +206,7 @@ void append_body(const PersonSpec& person, const PersonPose& pose, double time, 
   }
   const double hip_z = sitting ? person.seat_height + p.thigh_radius
                                : p.hip_z - 0.024 * h * m * (0.5 - 0.5 * std::cos(2.0 * phase));
-  const Vector3 upper{0.012 * h * m + sway_x, sway_y, hip_z - p.hip_z};
+  const Vector3 upper{0.012 * h * m + sway_x + pose.lean, sway_y, hip_z - p.hip_z};
 
   body.ellipsoid(Vector3(0.0, 0.0, p.torso_centre_z) + upper,
                  {p.torso_depth, p.torso_width, p.torso_half_height}, clothing.top);
@@ -208,6 +254,10 @@ void append_body(const PersonSpec& person, const PersonPose& pose, double time, 
       upper_arm = 0.04 * std::sin(2.0 * kPi * 0.2 * time + sway_phase + side);
       forearm = upper_arm + 0.12;
     }
+    // A raised hand: the elbow forward and the forearm up towards the face.
+    const double raise = pose.arm_raise[side > 0.0 ? 0 : 1];
+    upper_arm += raise * (0.5 - upper_arm);
+    forearm += raise * (2.5 - forearm);
     const Vector3 shoulder = Vector3(0.0, side * p.shoulder_half_width, p.shoulder_z) + upper;
     const Vector3 elbow = shoulder + along(p.upper_arm_length, upper_arm, side * 0.03);
     const Vector3 hand = elbow + along(p.forearm_length, forearm, side * 0.01);

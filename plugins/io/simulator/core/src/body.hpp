@@ -18,6 +18,10 @@ struct PersonPose {
   double heading = 0.0;
   double gait_phase = 0.0;      // radians; the left leg swings forward around phase 0
   double gait_amplitude = 0.0;  // 0 when not walking, ~1 at 1.3 m/s
+  // Idle fidgeting (IdleMotion::fidget): the upper body leaning forward, and each arm's
+  // raise from 0 (hanging or resting) to 1 (a hand at the face: a phone, a gesture).
+  double lean = 0.0;  // metres, forward
+  double arm_raise[2] = {0.0, 0.0};  // left, right
 };
 
 // The surfaces of one person's body; `owner` is already set in each.
@@ -32,6 +36,12 @@ struct Clothing {
 bool walks(PersonKind kind);
 
 PersonPose pose_person(const PersonSpec& person, const PathFollower& path, double time);
+
+// What people do while they wait: now and then they shift their weight, step, turn to look
+// around, lean, and raise a hand. Each motion holds a value for a few seconds, then moves to a
+// new one in about a second; all drawn from `seed` and the time slot, so any frame can be
+// rendered alone. Changes the pose of a present, non-walking person only.
+void fidget(const PersonSpec& person, std::uint64_t seed, double time, PersonPose& pose);
 
 inline constexpr std::size_t kBodyPrimitives = 13;
 

@@ -95,6 +95,11 @@ void parse_document(std::string_view text, const std::string& file, int depth, S
         static_cast<std::uint64_t>(top.number("layout_seed", 1, 0, 9007199254740992.0));
   }
 
+  if (top.has("idle_motion")) {
+    if (const auto motion = top.choice("idle_motion", kIdleMotionNames))
+      scenario.idle_motion = static_cast<IdleMotion>(*motion);
+  }
+
   // Materials first: the sections after them may name the new ones.
   if (top.has("materials")) detail::parse_materials(top.child("materials"), origin, scenario);
   if (top.has("sensor")) detail::parse_sensor(top.child("sensor"), origin, scenario);

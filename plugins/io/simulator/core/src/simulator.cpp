@@ -20,6 +20,7 @@ using detail::Surface;
 // Independent random streams derived from the seeds.
 constexpr std::uint64_t kClothingStream = 0xc107e5ULL;
 constexpr std::uint64_t kCrowdStream = 0xc20dULL;
+constexpr std::uint64_t kIdleStream = 0x1d1e0000ULL;
 constexpr std::uint64_t kFrameStream = 0xf2a3eULL;
 
 constexpr double kKeepOutRadius = 0.4;  // around people who stay put and the robot's start
@@ -114,6 +115,8 @@ struct Simulator::Impl {
     for (std::size_t i = 0; i < people.size(); ++i) {
       poses[i] = detail::pose_person(people[i], paths[i], time);
       if (!poses[i].present) continue;
+      if (scenario.idle_motion == IdleMotion::fidget)
+        detail::fidget(people[i], derive_seed(scenario.layout_seed, kIdleStream + i), time, poses[i]);
       const std::size_t begin = dynamics.size();
       detail::append_body(people[i], poses[i], time, sway_phase[i], clothing[i], dynamics);
       owner_ranges[i] = {begin, dynamics.size()};

@@ -62,6 +62,12 @@ struct ObjectSpec {
 
 enum class PersonKind : std::uint8_t { walker, child, standing, sitting, trolley_pusher };
 
+// What standing and sitting people do while they wait. `sway`: a centimetre-scale sway, no
+// more (the scenes' default, stiller than real people). `fidget`: they also shift their
+// weight, step, turn, lean and raise a hand every few seconds.
+enum class IdleMotion : std::uint8_t { sway, fidget };
+inline constexpr std::string_view kIdleMotionNames[] = {"sway", "fidget"};
+
 std::string_view to_string(PersonKind kind);
 
 struct PersonSpec {
@@ -131,6 +137,7 @@ struct Scenario {
   std::vector<ObjectSpec> objects;
   std::vector<PersonSpec> people;
   std::vector<CrowdSpec> crowds;
+  IdleMotion idle_motion = IdleMotion::sway;
 
   double duration() const { return static_cast<double>(frames) / sensor.rate_hz; }
 };
