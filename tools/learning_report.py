@@ -4,11 +4,11 @@
   learning_report.py rounds <run dir>            every round of every eval.learning stage: samples so far,
                                                  the experts' P+, R+, P-, R-, eq. 14's eigenvalues, AP and F1
   learning_report.py table5 <run dir>...         one row per run: the experts over all rounds (Table 5)
-  learning_report.py fig15 <run dir>... --offline <run dir> --png f.png
+  learning_report.py fig15 <run dir>... --offline <run dir>... --png f.png
                                                  PR curves of each online run's first and last round against
                                                  the offline classifier (Fig. 15)
   learning_report.py summary <run dir>           the rounds, then how far the last classifier beats the first
-  learning_report.py true-samples <run dir> -o f.libsvm [--strict]
+  learning_report.py true-samples <run dir> -o f.libsvm [--strict] [--negatives-per-track N]
                                                  the learner's samples minus those the truth says are wrong
                                                  (needs eval.learning's sample_log): train on them with
                                                  `pnlidar train` to see what perfect experts would have given
@@ -98,14 +98,14 @@ def fig15(paths, offline, png, title):
     except ImportError:
         sys.exit("matplotlib is missing: apt-get install python3-matplotlib")
     fig, axes = plt.subplots(1, len(paths), figsize=(5.2 * len(paths), 4.6), squeeze=False)
-    offline_curve = None
-    offline_scenes = None
-    if offline:
-        offline_run, metrics = load_run(offline)
-        offline_scenes = simulated_scenes(offline_run)
-        for name, m in metrics.items():
-            if isinstance(m, dict) and m.get("kind") == "classification" and name == "classification":
-                offline_curve = (read_curve(os.path.join(offline, f"{name}_pr.csv")), m)
+    # Each offline classifier was scored on its own scans: drawn only beside runs of the same scene.
+    offline_curves = []
+    for off in offline or []:
+        offline_run, metrics = load_run(off)
+        m = metrics.get("classification")
+        if not isinstance(m, dict) or m.get("kind") != "classification":
+            sys.exit(f"{off}: no 'classification' evaluator in metrics.json")
+        offline_curves.append((simulated_scenes(offline_run), read_curve(os.path.join(off, "classification_pr.csv")), m))
     for ax, path in zip(axes[0], paths):
         run, found = learning_stages(path)
         name, m = found[0]
@@ -116,10 +116,9 @@ def fig15(paths, offline, png, title):
             curve = os.path.join(path, f"{name}_round_{r['round']}_pr.csv")
             recall, precision = read_curve(curve)
             ax.plot(recall, precision, style, label=f"online, round {r['round']}: AP {r['ap']:.3f}")
-        # The offline classifier was scored on its own scans: drawn only beside runs of the same scene.
-        if offline_curve and simulated_scenes(run) == offline_scenes:
-            (recall, precision), om = offline_curve
-            ax.plot(recall, precision, ":", label=f"offline, 1,000 labels: AP {om['ap']:.3f}")
+        for scenes, (recall, precision), om in offline_curves:
+            if scenes == simulated_scenes(run):
+                ax.plot(recall, precision, ":", label=f"offline, 1,000 labels: AP {om['ap']:.3f}")
         ax.set_title(os.path.basename(os.path.normpath(path)))
         ax.set_xlim(0, 1)
         ax.set_ylim(0, 1.02)
@@ -151,7 +150,7 @@ def summary(path):
               f"{num(last.get('f1'))}")
 
 
-def true_samples(path, out, strict):
+def true_samples(path, out, strict, negatives_per_track):
     """Keeps the hand labels and the expert samples that eval.learning's sample log found true."""
     run, _ = learning_stages(path)
     learners = stages_of_type(run, "learning.")
@@ -175,9 +174,13 @@ def true_samples(path, out, strict):
         origins = list(csv.DictReader(f))
     if len(rows) != len(origins):
         sys.exit(f"{rows_path}: {len(rows)} rows but {len(origins)} origins")
-    kept, counts = [], {}
+    kept, counts, per_track = [], {}, {}
     for row, o in zip(rows, origins):
         check = "true" if o["expert"] == "truth" else verdict.get((o["expert"][:1], o["sequence"], o["cluster"]), "unlogged")
+        if check == "true" and negatives_per_track and o["expert"] != "truth" and row.startswith("-1"):
+            per_track[o["track"]] = per_track.get(o["track"], 0) + 1
+            if per_track[o["track"]] > negatives_per_track:
+                check = "over_track_cap"
         counts[(o["expert"], check)] = counts.get((o["expert"], check), 0) + 1
         if check == "true":
             kept.append(row)
@@ -200,9 +203,12 @@ def main():
     t.add_argument("run")
     t.add_argument("-o", "--output", required=True)
     t.add_argument("--strict", action="store_true", help="also leave out negatives that overlap a person at all")
+    t.add_argument("--negatives-per-track", type=int, default=0,
+                   help="keep at most this many negatives of one track (0: all)")
     p = sub.add_parser("fig15")
     p.add_argument("runs", nargs="+")
-    p.add_argument("--offline", help="a run of pipelines/classification/offline_svm.yaml")
+    p.add_argument("--offline", nargs="+", help="runs of an offline baseline (pipelines/learning/offline_*.yaml); "
+                                                "each is drawn beside the online runs of its scene")
     p.add_argument("--png", required=True)
     p.add_argument("--title", default="Online learning: first and last round against the offline classifier")
     a = ap.parse_args()
@@ -213,7 +219,7 @@ def main():
     elif a.command == "table5":
         table5(a.runs)
     elif a.command == "true-samples":
-        true_samples(a.run, a.output, a.strict)
+        true_samples(a.run, a.output, a.strict, a.negatives_per_track)
     else:
         fig15(a.runs, a.offline, a.png, a.title)
 

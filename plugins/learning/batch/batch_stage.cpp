@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -14,6 +15,7 @@
 #include "core/round_schedule.h"
 #include "pnlidar/learning/sample_files.h"
 #include "pnlidar/plugin.h"
+#include "pnlidar/types/model.h"
 #include "pnlidar/types/samples.h"
 #include "sample_recorder.h"
 
@@ -50,6 +52,7 @@ class BatchLearner : public Stage {
     c.input<SampleBatch>("negative", "an N-expert's samples (any label; the port only records provenance)")
         .optional_port();
     c.publishes<TrainingSet>("training_set", "each round's set: every sample so far, as many positives as negatives");
+    c.reads<ClassifierModel>("model", "the classifier's model in use (await_model)");
     c.param<std::int64_t>("initial_positives", 5).at_least(1).doc("positives needed for round 0");
     c.param<std::int64_t>("initial_negatives", 5).at_least(1).doc("negatives needed for round 0");
     c.param<std::int64_t>("round_positives", 100).at_least(1).doc("new positives needed for each later round");
@@ -57,6 +60,16 @@ class BatchLearner : public Stage {
     c.param<std::int64_t>("max_rounds", 11)
         .at_least(1)
         .doc("rounds published in all, round 0 included; collecting stops after the last");
+    c.param("round_growth", "quota")
+        .choices({"quota", "all"})
+        .doc(
+            "quota: each later round's set grows by its quota of each class (the paper's 105, 205, ..., 1,005), the "
+            "rest waits for later rounds; all: it takes every sample arrived (balanced 1:1)");
+    c.param<bool>("await_model", true)
+        .doc(
+            "give round k+1 out only once the classifier uses round k's model (the 'model' resource), so every "
+            "round's samples were gathered under the model before it, as in Algorithm 1; false: as soon as the "
+            "quota is met. Before any model is published it does not wait");
     c.path("samples").doc(
         "LIBSVM file of initial labelled samples (with its <file>.json sidecar), read at open and "
         "counted toward round 0");
@@ -66,10 +79,13 @@ class BatchLearner : public Stage {
     rules_ = {std::uint64_t(p.get<std::int64_t>("initial_positives")),
               std::uint64_t(p.get<std::int64_t>("initial_negatives")),
               std::uint64_t(p.get<std::int64_t>("round_positives")),
-              std::uint64_t(p.get<std::int64_t>("round_negatives")), std::uint64_t(p.get<std::int64_t>("max_rounds"))};
+              std::uint64_t(p.get<std::int64_t>("round_negatives")), std::uint64_t(p.get<std::int64_t>("max_rounds")),
+              p.get<std::string>("round_growth") == "quota"};
     name_ = ctx.name();
     log_ = &ctx.log();
     training_set_ = ctx.resource<TrainingSet>("training_set");
+    model_ = ctx.resource<ClassifierModel>("model");
+    await_model_ = p.get<bool>("await_model");
     RecordedRun earlier;
     if (!ctx.output_dir().empty()) {
       const auto dir = ctx.output_dir() / "samples";
@@ -270,7 +286,30 @@ class BatchLearner : public Stage {
     return kFile;
   }
 
+  // A model is in use, but not yet the last round's: its training is still running, and the
+  // samples coming in are about the model before it.
+  bool waiting_for_model() const {
+    if (!await_model_ || rounds_.empty() || model_.version() == 0) return false;
+    const auto model = model_.get();
+    return model && model->round >= 0 && model->round < rounds_.back()["round"].get<std::int64_t>();
+  }
+
   void publish_due_round(std::uint64_t sequence) {
+    if (waiting_for_model()) {
+      // A training that failed would hold every later round back: say so once.
+      const auto now = std::chrono::steady_clock::now();
+      if (!waiting_since_) waiting_since_ = now;
+      if (!warned_wait_ && now - *waiting_since_ > kLongWait) {
+        warned_wait_ = true;
+        log_->warn("round {} has waited {} s for the classifier to use the model of round {} (did its training "
+                   "fail?)",
+                   rounds_.back()["round"].get<std::int64_t>() + 1, kLongWait.count(),
+                   rounds_.back()["round"].get<std::int64_t>());
+      }
+      return;
+    }
+    waiting_since_.reset();
+    warned_wait_ = false;
     const auto round = schedule_.next();
     if (!round) return;
     auto set = make_set(round->number, round->per_class, sequence);
@@ -333,6 +372,11 @@ class BatchLearner : public Stage {
   std::string name_;
   const Logger* log_ = nullptr;
   Resource<TrainingSet> training_set_;
+  Resource<ClassifierModel> model_;
+  bool await_model_ = true;
+  static constexpr std::chrono::seconds kLongWait{300};
+  std::optional<std::chrono::steady_clock::time_point> waiting_since_;
+  bool warned_wait_ = false;
   std::optional<std::string> signature_;
   std::string signature_from_;
   LabelledRows pool_;                   // every sample collected, in arrival order

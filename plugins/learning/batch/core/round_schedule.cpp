@@ -34,7 +34,10 @@ std::optional<Round> RoundSchedule::next() {
   const std::uint64_t want_neg = first ? rules_.initial_negatives : rules_.round_negatives;
   // New since the last round: everything not yet in a set, the waiting surplus included.
   if (arrived_[1] - used_ < want_pos || arrived_[0] - used_ < want_neg) return std::nullopt;
+  const std::uint64_t used_before = used_;
   used_ = std::min(arrived_[0], arrived_[1]);
+  // Round 0 takes every labelled sample there is (a seed file may hold thousands).
+  if (rules_.grow_by_quota && !first) used_ = std::min(used_, used_before + std::max(want_pos, want_neg));
   return Round{next_round_++, used_};
 }
 

@@ -3,8 +3,9 @@
 // When the online learner retrains, and on what (Algorithm 1 of Yan et al. 2020): round 0 when
 // the initial quota of positives and negatives has arrived, then a round each time the round
 // quota of new ones has. The training set of a round is balanced 1:1: each class gives as many
-// samples as the scarcer class has, oldest first; the surplus of the fuller class is not dropped
-// but waits, and counts as new for the next round. Framework-free.
+// samples as the scarcer class has (at most the quota more than the last round's, unless
+// grow_by_quota is off), oldest first; the surplus is not dropped but waits, and counts as new
+// for the next round. Framework-free.
 
 #include <cstdint>
 #include <optional>
@@ -17,6 +18,9 @@ struct RoundRules {
   std::uint64_t initial_positives = 5, initial_negatives = 5;  // round 0
   std::uint64_t round_positives = 100, round_negatives = 100;  // each later round
   std::uint64_t max_rounds = 11;                               // round 0 + 10 retrains
+  // True: a later round's set grows by at most its quota of each class (the paper's 5, 105,
+  // ..., 1,005; the rest waits for later rounds). False: it takes everything arrived, balanced.
+  bool grow_by_quota = true;
 };
 
 struct Round {

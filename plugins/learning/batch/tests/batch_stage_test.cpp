@@ -53,6 +53,30 @@ TEST(BatchLearner, PublishesRoundZeroAtTheInitialQuotaThenARoundPerRoundQuota) {
   EXPECT_EQ(m["totals"]["negative"]["negatives"], 3);
 }
 
+// The frames at which rounds 0, 1 and 2 became visible. A slow trainer publishes each round's
+// model 3 frames after it sees the set; round 2's quota is met while round 1's trains.
+std::vector<std::uint64_t> round_frames(bool await_model) {
+  Learner l(std::string("initial_positives: 1, initial_negatives: 1, round_positives: 1, round_negatives: 1, "
+                        "await_model: ") + (await_model ? "true" : "false"),
+            {}, false, "  - {name: trainer, type: fixture.slow_trainer, params: {delay: 3}}\n");
+  std::vector<std::uint64_t> visible;
+  for (std::uint64_t frame = 1; frame <= 16; ++frame) {
+    Inputs in;
+    if (frame == 1) in = {{"initial", batch(frame, {1, -1})}};
+    // Round 1's quota once round 0's model is in use (visible from frame 6), round 2's at once.
+    if (frame == 6 || frame == 7) in = {{"positive", batch(frame, {1})}, {"negative", batch(frame, {-1})}};
+    if (auto set = l.tick(in)) visible.push_back(frame);
+  }
+  return visible;
+}
+
+TEST(BatchLearner, ARoundWaitsUntilTheClassifierUsesTheModelOfTheRoundBefore) {
+  // Round 1 is given out at frame 6 and its model is in use from frame 11 (3 frames after the
+  // trainer saw it at 7, visible a frame later): round 2, due at frame 7, waits until then.
+  EXPECT_EQ(round_frames(true), (std::vector<std::uint64_t>{2, 7, 12}));
+  EXPECT_EQ(round_frames(false), (std::vector<std::uint64_t>{2, 7, 8}));
+}
+
 TEST(BatchLearner, KeepsTheSurplusOfTheFullerClassForTheNextRound) {
   Learner l("initial_positives: 2, initial_negatives: 2, round_positives: 2, round_negatives: 2");
   l.tick({{"initial", batch(1, {1, 1, 1, 1, 1, 1, -1, -1})}});

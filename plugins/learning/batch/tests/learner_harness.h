@@ -40,7 +40,9 @@ struct Learner {
   StageRegistry registry;
   std::unique_ptr<Executor> executor;
 
-  explicit Learner(const std::string& params, const std::filesystem::path& output = {}, bool resume = false) {
+  // `extra_stages`: more pipeline stages, as YAML list items.
+  explicit Learner(const std::string& params, const std::filesystem::path& output = {}, bool resume = false,
+                   const std::string& extra_stages = "") {
     LoadOptions options;
     options.plugin_paths = {PNLIDAR_BATCH_FIXTURE_DIR};
     ValidatedPipeline vp = load_pipeline_text(
@@ -50,7 +52,7 @@ struct Learner {
         "     params: {" +
             params +
             "}}\n"
-            "  - {name: probe, type: fixture.training_set_probe}\n",
+            "  - {name: probe, type: fixture.training_set_probe}\n" + extra_stages,
         "t.yaml", options, registry);
     ExecutorOptions eo;
     eo.output_dir = output;

@@ -42,6 +42,23 @@ TEST(RoundSchedule, LaterRoundsNeedTheRoundQuotaOfNewSamplesAndTheSurplusCounts)
   EXPECT_EQ(s.used_per_class(), 105u);
 }
 
+TEST(RoundSchedule, ABurstFillsLaterRoundsOneQuotaAtATimeUnlessGrowthIsUnbounded) {
+  for (const bool by_quota : {true, false}) {
+    RoundRules rules;
+    rules.grow_by_quota = by_quota;
+    RoundSchedule s(rules);
+    arrive(s, 40, 40);  // round 0 takes every labelled sample there is, either way
+    ASSERT_EQ(s.next()->per_class, 40u);
+    arrive(s, 350, 400);  // a slow training: the experts' samples pile up meanwhile
+    std::vector<std::uint64_t> sizes;
+    while (auto r = s.next()) sizes.push_back(r->per_class);
+    if (by_quota)
+      EXPECT_EQ(sizes, (std::vector<std::uint64_t>{140, 240, 340})) << "the last 50 positives wait";
+    else
+      EXPECT_EQ(sizes, (std::vector<std::uint64_t>{390}));
+  }
+}
+
 TEST(RoundSchedule, FollowsThePapersScheduleAndStopsAfterMaxRounds) {
   RoundSchedule s;                                    // 11 rounds: 5 + 10 x 100 = 1005 of each class in the last
   std::vector<std::pair<int, std::uint64_t>> rounds;  // (step, per class)
