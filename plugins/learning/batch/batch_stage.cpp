@@ -51,7 +51,8 @@ class BatchLearner : public Stage {
         .optional_port();
     c.input<SampleBatch>("negative", "an N-expert's samples (any label; the port only records provenance)")
         .optional_port();
-    c.publishes<TrainingSet>("training_set", "each round's set: every sample so far, as many positives as negatives");
+    c.publishes<TrainingSet>(
+        "training_set", "each round's set, as many positives as negatives, the oldest first (round_growth)");
     c.reads<ClassifierModel>("model", "the classifier's model in use (await_model)");
     c.param<std::int64_t>("initial_positives", 5).at_least(1).doc("positives needed for round 0");
     c.param<std::int64_t>("initial_negatives", 5).at_least(1).doc("negatives needed for round 0");

@@ -171,7 +171,7 @@ void fidget(const PersonSpec& person, std::uint64_t seed, double time, PersonPos
   if (!pose.present || walks(person.kind)) return;
   const bool sitting = person.kind == PersonKind::sitting;
   const auto symmetric = [](double amplitude) { return [amplitude](double u) { return amplitude * (2.0 * u - 1.0); }; };
-  // Turning to look around or to whom they talk to; seated people turn less.
+  // Turning to look around, or towards someone; seated people turn less.
   pose.heading += held_value(seed, 1, time, 9.0, 1.2, symmetric(sitting ? 0.18 : 0.6));
   pose.lean = held_value(seed, 2, time, 8.0, 1.0, [&](double u) { return sitting ? -0.04 + 0.14 * u : -0.02 + 0.06 * u; });
   for (int side = 0; side < 2; ++side)
