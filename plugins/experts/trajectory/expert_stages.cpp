@@ -41,7 +41,7 @@ void PositiveExpertStage::declare(Contract& c) {
       .category(Category::Expert);
   declare_ports(c, "positives (+1, expert \"p\"): rows of clusters of earlier or this frame; only non-empty batches");
   declare_max_entries(c);
-  declare_max_track_samples(c, 0);
+  declare_max_track_samples(c);
   declare_motion_tests(c);
   c.param<bool>("require_human", true)
       .doc("a trajectory counts only if at least one of its clusters was classified human, and then only its "
@@ -59,7 +59,7 @@ void NegativeExpertStage::declare(Contract& c) {
       .category(Category::Expert);
   declare_ports(c, "negatives (-1, expert \"n\"): rows of clusters of earlier or this frame; only non-empty batches");
   declare_max_entries(c);
-  declare_max_track_samples(c, 0);
+  declare_max_track_samples(c);
   c.param<double>("max_path", d.max_path)
       .at_least(0)
       .unit("m")

@@ -6,8 +6,8 @@
 
 namespace pnlidar::plugins::trajectory {
 
-void declare_max_track_samples(Contract& c, std::int64_t default_value) {
-  c.param<std::int64_t>("max_track_samples", default_value)
+void declare_max_track_samples(Contract& c) {
+  c.param<std::int64_t>("max_track_samples", 0)
       .at_least(0)
       .doc("samples one track gives in all (0: no limit). A still object watched for minutes otherwise gives "
            "thousands of near-copies of one cluster, and one round's quota comes from one object");

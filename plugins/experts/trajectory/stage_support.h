@@ -24,7 +24,7 @@ namespace pnlidar::plugins::trajectory {
 namespace tx = pnlidar::trajectory_experts;
 
 void declare_max_entries(Contract& c);
-void declare_max_track_samples(Contract& c, std::int64_t default_value);
+void declare_max_track_samples(Contract& c);
 // The motion tests of eqs. 10-12 (min_duration, min_path, min_speed, max_speed, max_variance).
 void declare_motion_tests(Contract& c);
 tx::PositiveRules motion_tests_from(const Params& p);
