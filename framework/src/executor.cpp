@@ -96,6 +96,9 @@ class ExecutorImpl {
   std::vector<float> frame_ms;  // whole-frame latency, every stage included
   std::vector<std::uint16_t> frame_tasks;  // background tasks in flight during each frame
   bool opened = false, closed = false;
+  // finished: the end-of-stream pass ran (no frame may follow). failed: a frame threw, so the
+  // stages' states no longer describe one frame and that pass is skipped.
+  bool finished = false, failed = false;
   nlohmann::json metrics = nlohmann::json::object();
 };
 
@@ -135,6 +138,7 @@ void Executor::open() {
       Diagnostics d;
       d.add(Diagnostic{at, rt.name(), rt.type(), "open failed: " + msg});
       rt.handle.reset();
+      I.failed = true;  // a pipeline that never ran has no end-of-stream pass
       // Whatever opened before is closed again, so sinks flush what they have.
       try {
         close();
@@ -152,6 +156,7 @@ bool Executor::tick(const std::vector<std::pair<std::string, Packet>>& inputs) {
   auto& I = *impl_;
   if (!I.opened) open();
   if (I.closed) throw RuntimeError("the pipeline is closed");
+  if (I.finished) throw RuntimeError("the stream has ended (finish() ran): no frame may follow");
   std::fill(I.streams.begin(), I.streams.end(), nullptr);
   for (const auto& [name, packet] : inputs) {
     bool found = false;
@@ -184,7 +189,10 @@ bool Executor::tick(const std::vector<std::pair<std::string, Packet>>& inputs) {
     detail::Outcome o = rt.handle->process(frame);
     rt.durations_ms.push_back(std::chrono::duration<float, std::milli>(Clock::now() - t0).count());
     rt.duration_frames.push_back(std::uint32_t(index));
-    if (!o.ok) throw RuntimeError(fmt::format("{}: frame {}: {}", stage_label(rt), index, o.message));
+    if (!o.ok) {
+      I.failed = true;
+      throw RuntimeError(fmt::format("{}: frame {}: {}", stage_label(rt), index, o.message));
+    }
     if (rt.end_of_stream) {
       rt.durations_ms.pop_back();  // the call that found nothing is not a frame
       rt.duration_frames.pop_back();
@@ -200,6 +208,29 @@ bool Executor::tick(const std::vector<std::pair<std::string, Packet>>& inputs) {
     I.options.on_frame(Progress{I.frames, I.expected_frames, 0.0});
   }
   return true;
+}
+
+void Executor::finish() {
+  auto& I = *impl_;
+  if (!I.opened) open();
+  if (I.closed) throw RuntimeError("the pipeline is closed");
+  if (I.finished || I.failed) return;
+  I.finished = true;
+  // One more pass of the graph: nothing from the sources, only what finish() calls emit.
+  std::fill(I.streams.begin(), I.streams.end(), nullptr);
+  I.commit_resources();
+  for (std::size_t i = 0; i < I.runtimes.size(); ++i) {
+    StageRuntime& rt = *I.runtimes[i];
+    if (!rt.handle || !rt.opened) continue;
+    std::fill(rt.emitted.begin(), rt.emitted.end(), false);
+    FrameContext frame(rt, *I.contexts[i], I.frames);
+    detail::Outcome o = rt.handle->finish(frame);
+    if (!o.ok) {
+      I.failed = true;
+      throw RuntimeError(fmt::format("{}: at the end of the stream (after {} frames): {}", stage_label(rt), I.frames,
+                                     o.message));
+    }
+  }
 }
 
 void Executor::describe_input(std::string_view name, nlohmann::json description) {
@@ -242,8 +273,14 @@ void Executor::close() {
     I.closed = I.closed || I.opened;
     return;
   }
-  I.closed = true;
   std::vector<std::string> errors;
+  // A host that ticks frames itself (a ROS node, the harness) gets the end-of-stream pass too.
+  try {
+    finish();
+  } catch (const std::exception& e) {
+    errors.push_back(e.what());
+  }
+  I.closed = true;
   // Close in schedule order: producers before consumers, sinks last to see everything.
   for (std::size_t i = 0; i < I.runtimes.size(); ++i) {
     StageRuntime& rt = *I.runtimes[i];
@@ -347,6 +384,8 @@ RunReport Executor::run() {
       }
       if (!tick()) break;
     }
+    // Also after the frame limit and a stop request: what the stages hold is still output.
+    finish();
   } catch (const std::exception& e) {
     report.outcome = RunReport::Outcome::RuntimeError;
     report.error = e.what();

@@ -10,6 +10,7 @@ namespace pnlidar {
 Payload::~Payload() = default;
 Stage::~Stage() = default;
 void Stage::open(StageContext&, const Params&) {}
+void Stage::finish(FrameContext&) {}
 void Stage::close(StageContext&) {}
 void Stage::reset() {}
 nlohmann::json Stage::metrics() const { return nullptr; }

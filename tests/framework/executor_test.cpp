@@ -245,6 +245,132 @@ TEST(Executor, AnExceptionInCloseIsReportedAfterClosingEveryStage) {
   EXPECT_EQ(r.metrics["sum"]["frames"], 2);
 }
 
+// The end-of-stream pass (Stage::finish): fixture.hold emits its sum only there.
+const char* kHoldBack = R"(
+  - name: src
+    type: fixture.counter
+    params: {count: 4, start: 1}
+  - name: hold
+    type: fixture.hold
+    inputs: {in: src.out}
+  - name: via
+    type: fixture.scale
+    inputs: {in: hold.out}
+  - name: direct
+    type: fixture.sum
+    inputs: {in: hold.out}
+  - name: relayed
+    type: fixture.sum
+    inputs: {in: via.out}
+)";
+
+TEST(Executor, WhatAStageEmitsAtTheEndOfTheStreamReachesItsConsumersFinish) {
+  auto l = load(kHoldBack);
+  Executor ex(std::move(l->pipeline));
+  RunReport r = ex.run();
+  ASSERT_EQ(r.outcome, RunReport::Outcome::Completed) << r.error;
+  EXPECT_EQ(r.frames, 4u);
+  // Nothing came out of hold during the frames: its consumers never processed a frame.
+  EXPECT_EQ(r.metrics["direct"]["frames"], 0);
+  // 1+2+3+4 arrived in the consumer's finish(), with the number of frames that ran as index.
+  EXPECT_DOUBLE_EQ(r.metrics["direct"]["flushed"].get<double>(), 10.0);
+  EXPECT_EQ(r.metrics["direct"]["flushed_at"], 4);
+  // fixture.scale does nothing at the end of the stream: process() is not called on that pass,
+  // so nothing is relayed past it.
+  EXPECT_FALSE(r.metrics["relayed"].contains("flushed")) << r.metrics["relayed"];
+  EXPECT_EQ(r.metrics["relayed"]["frames"], 0);
+  // The pass is not a frame: no timing of it.
+  for (const auto& t : r.timings)
+    if (t.name == "hold") EXPECT_EQ(t.calls, 4u);
+}
+
+TEST(Executor, ARunStoppedByTheFrameLimitOrAStopRequestStillFlushes) {
+  ExecutorOptions limited;
+  limited.max_frames = 2;
+  auto a = load(kHoldBack);
+  RunReport r = Executor(std::move(a->pipeline), limited).run();
+  ASSERT_TRUE(r.ok()) << r.error;
+  EXPECT_EQ(r.frames, 2u);
+  EXPECT_DOUBLE_EQ(r.metrics["direct"]["flushed"].get<double>(), 3.0);  // 1 + 2
+
+  std::atomic<bool> stop{true};
+  ExecutorOptions stopped;
+  stopped.stop = &stop;
+  auto b = load(kHoldBack);
+  r = Executor(std::move(b->pipeline), stopped).run();
+  EXPECT_EQ(r.outcome, RunReport::Outcome::Stopped);
+  EXPECT_DOUBLE_EQ(r.metrics["direct"]["flushed"].get<double>(), 0.0);
+  EXPECT_EQ(r.metrics["direct"]["flushed_at"], 0);
+}
+
+TEST(Executor, AHostThatTicksItselfGetsTheEndOfStreamPassOnceAtClose) {
+  auto l = load(kHoldBack);
+  Executor ex(std::move(l->pipeline));
+  ASSERT_TRUE(ex.tick());
+  ASSERT_TRUE(ex.tick());
+  ex.finish();
+  auto flushed = payload_cast<fixture::Number>(ex.stream("hold.out"));
+  ASSERT_TRUE(flushed);
+  EXPECT_DOUBLE_EQ(flushed->value, 3.0);
+  EXPECT_THROW(ex.tick(), RuntimeError);  // no frame after the end of the stream
+  ex.finish();                            // once only
+  ex.close();
+  EXPECT_DOUBLE_EQ(ex.metrics()["direct"]["flushed"].get<double>(), 3.0);
+
+  auto m = load(kHoldBack);
+  Executor implicit(std::move(m->pipeline));
+  ASSERT_TRUE(implicit.tick());
+  implicit.close();  // close() runs the pass it has not had
+  EXPECT_DOUBLE_EQ(implicit.metrics()["direct"]["flushed"].get<double>(), 1.0);
+}
+
+TEST(Executor, AnExceptionInFinishIsAnErrorNamingTheStageAndEveryStageStillCloses) {
+  auto l = load(R"(
+  - name: src
+    type: fixture.counter
+    params: {count: 3, start: 1}
+  - name: boom
+    type: fixture.fail
+    params: {when: finish}
+  - name: sum
+    type: fixture.sum
+    inputs: {in: src.out}
+)");
+  Executor ex(std::move(l->pipeline));
+  RunReport r = ex.run();
+  EXPECT_EQ(r.outcome, RunReport::Outcome::RuntimeError);
+  EXPECT_NE(r.error.find("stage 'boom' (fixture.fail): at the end of the stream (after 3 frames): deliberate "
+                         "failure in finish"),
+            std::string::npos)
+      << r.error;
+  EXPECT_EQ(r.error.find("close failed"), std::string::npos) << r.error;  // reported once, not again by close
+  EXPECT_EQ(r.metrics["sum"]["frames"], 3);
+}
+
+TEST(Executor, NoEndOfStreamPassAfterAFailedFrame) {
+  auto l = load(R"(
+  - name: src
+    type: fixture.counter
+    params: {count: 5, start: 1}
+  - name: hold
+    type: fixture.hold
+    inputs: {in: src.out}
+  - name: boom
+    type: fixture.fail
+    inputs: {in: src.out}
+    params: {when: process, at_frame: 2}
+  - name: direct
+    type: fixture.sum
+    inputs: {in: hold.out}
+)");
+  Executor ex(std::move(l->pipeline));
+  RunReport r = ex.run();
+  EXPECT_EQ(r.outcome, RunReport::Outcome::RuntimeError);
+  // hold saw frame 2 and boom did not: their states describe different frames, so nothing
+  // is flushed from them.
+  EXPECT_FALSE(r.metrics["direct"].contains("flushed")) << r.metrics["direct"];
+}
+
 TEST(Executor, StopsCleanlyWhenAskedTo) {
   std::atomic<bool> stop{true};
   auto l = load(kFanOut);

@@ -56,6 +56,21 @@ TEST(StageHarness, ReportsSourcesEndOfStream) {
   EXPECT_TRUE(h.run());
 }
 
+TEST(StageHarness, RunsTheEndOfStreamPassAndReadsWhatItEmitted) {
+  StageHarness h("type: fixture.hold", {fixture("good")});
+  for (double v : {1.0, 2.0, 4.0}) {
+    h.push("in", std::make_shared<fixture::Number>(v));
+    ASSERT_TRUE(h.run());
+    EXPECT_EQ(h.output_packet("out"), nullptr);  // held back during the frames
+  }
+  h.push("in", std::make_shared<fixture::Number>(100.0));  // dropped: finish has no inputs
+  h.finish();
+  auto out = h.output<fixture::Number>("out");
+  ASSERT_TRUE(out);
+  EXPECT_DOUBLE_EQ(out->value, 7.0);
+  EXPECT_THROW(h.run(), RuntimeError);
+}
+
 TEST(StageHarness, ValidatesASnippetWithTheSameMessagesAsAPipeline) {
   Diagnostics d = StageHarness::validate("type: fixture.scale\nparams: {factor: 0}\n", {fixture("good")});
   EXPECT_TRUE(mentions(d, "<harness>:2:18: stage 'stage' (fixture.scale): params.factor = 0; must be > 0")) << d.str();

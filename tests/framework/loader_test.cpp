@@ -20,7 +20,7 @@ TEST(PluginLoader, LoadsTheGoodFixtureAndListsItsStageTypes) {
   EXPECT_NE(r.find("fixture.counter")->library.find("pnlidar_fixture_good.so"), std::string::npos);
   ASSERT_EQ(r.plugins().size(), 1u);
   EXPECT_EQ(r.plugins()[0].name, "fixture_good");
-  EXPECT_EQ(r.plugins()[0].types.size(), 10u);
+  EXPECT_EQ(r.plugins()[0].types.size(), 11u);
 }
 
 TEST(PluginLoader, RefusesALibraryWithoutAManifest) {

@@ -78,6 +78,12 @@ class PNLIDAR_API Executor {
   // reported end of stream (nothing downstream ran). Throws RuntimeError naming the stage
   // and frame when a stage fails.
   bool tick(const std::vector<std::pair<std::string, Packet>>& inputs = {});
+  // The end of the stream: every stage's Stage::finish() once, in schedule order, as one more
+  // pass of the graph (what a stage emits reaches its consumers' finish()). No frame may
+  // follow. Does nothing when it already ran or a frame failed. close() calls it if it has not
+  // run; run() calls it after the last frame, whatever ended the loop. Throws RuntimeError
+  // naming the stage.
+  void finish();
   // Before open(): what graph input stream `name` will carry, as a producer stage would say
   // it with StageContext::describe_output (for hosts and test harnesses feeding the graph).
   void describe_input(std::string_view name, nlohmann::json description);
@@ -87,11 +93,12 @@ class PNLIDAR_API Executor {
   Packet stream(std::string_view name) const;
   // Resets every stage's state (trackers, learners).
   void reset();
-  // Closes every stage, then finishes or cancels background tasks. Idempotent. Collects
+  // Runs finish() if it has not run, closes every stage, then finishes or cancels background
+  // tasks. Idempotent. Collects
   // the evaluators' metrics. Throws RuntimeError if a stage failed to close (all are closed).
   void close();
 
-  // open, frames until a source ends / the frame limit / a stop request, close. Never
+  // open, frames until a source ends / the frame limit / a stop request, finish, close. Never
   // throws: every error is in the report, and stages are closed whatever happened.
   RunReport run();
 

@@ -56,6 +56,7 @@ class PNLIDAR_API StageHandle {
   virtual ~StageHandle();
   virtual Outcome open(StageContext& ctx, const Params& params) noexcept = 0;
   virtual Outcome process(FrameContext& frame) noexcept = 0;
+  virtual Outcome finish(FrameContext& frame) noexcept = 0;
   virtual Outcome close(StageContext& ctx) noexcept = 0;
   virtual Outcome reset() noexcept = 0;
   virtual Outcome metrics(nlohmann::json& out) const noexcept = 0;
@@ -69,6 +70,11 @@ class GuardedStage final : public StageHandle {
   }
   Outcome process(FrameContext& frame) noexcept override {
     return guard([&] { stage_.process(frame); });
+  }
+  Outcome finish(FrameContext& frame) noexcept override {
+    // Through the base: a stage with a helper of its own called finish() hides the virtual by
+    // name, and must still compile (and get Stage's default) without renaming it.
+    return guard([&] { static_cast<Stage&>(stage_).finish(frame); });
   }
   Outcome close(StageContext& ctx) noexcept override {
     return guard([&] { stage_.close(ctx); });

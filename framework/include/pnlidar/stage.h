@@ -102,7 +102,8 @@ class PNLIDAR_API FrameContext {
     output_packet(port, std::move(p), T::kTypeName);
     return ref;
   }
-  // Sources: there are no more frames. Nothing emitted in this call is used.
+  // Sources: there are no more frames. Nothing emitted in this call is used. (Ignored in
+  // Stage::finish, which is already past the end.)
   void end_of_stream();
 
  private:
@@ -127,7 +128,8 @@ class PNLIDAR_API FrameContext {
 //   static void validate(const pnlidar::Params&, std::vector<pnlidar::ParamIssue>&);
 // for rules across parameters, checked with the pipeline before anything opens.
 //
-// Lifecycle: open (parameters already validated) -> process once per frame -> close.
+// Lifecycle: open (parameters already validated) -> process once per frame -> finish once
+// after the last frame -> close.
 // The framework never calls one instance from two threads at once. A stage may throw any
 // std::exception from these methods: the framework turns it into an error naming the stage
 // and, for ParamError, the parameter's place in the pipeline file.
@@ -136,6 +138,14 @@ class PNLIDAR_API Stage {
   virtual ~Stage();
   virtual void open(StageContext& ctx, const Params& params);
   virtual void process(FrameContext& frame) = 0;
+  // The end of the stream: called once, after the last frame (a source's end_of_stream, the
+  // frame limit, or a stop request) and before close(), so that stateful stages can emit what
+  // they still hold (a tracker: its live tracks, as ended). It is one more pass of the graph
+  // in schedule order: what a stage emits here arrives on its consumers' inputs in their own
+  // finish(), never in process(). Nothing comes from the sources, so any input may be empty
+  // (check frame.has()); frame.index() is the number of frames that ran. Not called when a
+  // frame failed (the stages' states no longer describe the same frame). Default: nothing.
+  virtual void finish(FrameContext& frame);
   // Flushes and releases. Called once even when an earlier frame failed.
   virtual void close(StageContext& ctx);
   // Stateful stages (trackers, learners) drop their state, as at the start of a sequence.

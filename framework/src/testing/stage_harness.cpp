@@ -98,6 +98,11 @@ bool StageHarness::run() {
   return state_->executor->tick(inputs);
 }
 
+void StageHarness::finish() {
+  state_->pending.clear();
+  state_->executor->finish();
+}
+
 const nlohmann::json& StageHarness::output_description(const std::string& port) const {
   std::string stream = state_->stage.name + "." + port;
   for (const auto& w : state_->stage.outputs)

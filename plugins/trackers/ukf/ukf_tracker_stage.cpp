@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -13,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "multi_target_tracker.h"
+#include "person_evidence.h"
 #include "pnlidar/plugin.h"
 #include "pnlidar/types/clusters.h"
 #include "pnlidar/types/detections.h"
@@ -55,8 +57,26 @@ trk::TrackerConfig config_from(const Params& p) {
   return c;
 }
 
+trk::PersonRules person_rules_from(const Params& p) {
+  trk::PersonRules r;
+  r.confirm = p.get<double>("person_confirm");
+  r.release = p.get<double>("person_release");
+  r.min_votes = std::uint32_t(p.get<std::int64_t>("person_min_votes"));
+  r.max_evidence = p.get<double>("person_max_evidence");
+  r.probability_floor = p.get<double>("person_probability_floor");
+  return r;
+}
+
 TrackPoint to_point(const trk::TrackSample& s) {
   return {s.sequence, s.stamp, s.x, s.y, s.vx, s.vy, s.var_x, s.var_y, s.cov_xy, s.cluster};
+}
+
+TrackHistory history_of(const trk::Track& t) {
+  TrackHistory h;
+  h.id = t.id;
+  h.points.reserve(t.history.size());
+  for (std::size_t i = 0; i < t.history.size(); ++i) h.points.push_back(to_point(t.history[i]));
+  return h;
 }
 
 // The rows of R = Rz(yaw) Ry(pitch) Rx(roll) that give world x and y, and the translation.
@@ -87,7 +107,10 @@ class UkfTrackerStage : public Stage {
     c.input<ClusterList>("clusters", "clusters whose centroids are observed; header.sensor_pose places them in the world");
     c.input<Detections>("detections", "the classifier's verdicts on the same clusters; read only with observe: human")
         .optional_port();
-    c.output<TrackList>("tracks", "live tracks, and the histories of the tracks deleted this frame");
+    c.output<TrackList>("tracks", "live tracks, and the histories of the tracks deleted this frame (at the end of "
+                                  "the stream: of every track still alive)");
+    c.output<TrackList>("people", "the live tracks the classifier's votes confirm as people, and the histories of "
+                                  "the ended tracks that were people at some time of their life");
     c.param("filter", "ukf").choices({"ukf", "kalman"})
         .doc("ukf: unscented Kalman filter (any observation model); kalman: linear filter, cartesian observations only");
     c.param("observation", "polar").choices({"polar", "cartesian"})
@@ -120,10 +143,29 @@ class UkfTrackerStage : public Stage {
              "the detections input flags human");
     c.param("sigma_points", std::vector<double>{1.0, 2.0, 0.0}).length(3, 3)
         .doc("[alpha, beta, kappa] of the scaled unscented transform (n = 4)");
+    declare_person_rules(c);
+  }
+
+  // The people output: each cluster that updates a track votes ln(p / (1 - p)) of its P(human)
+  // (from the detections input); see core/person_evidence.h.
+  static void declare_person_rules(Contract& c) {
+    const trk::PersonRules d;
+    c.param<double>("person_confirm", d.confirm).unit("log-odds")
+        .doc("a track becomes a person when its summed votes reach this (4: P = 0.98), after person_min_votes votes");
+    c.param<double>("person_release", d.release).unit("log-odds")
+        .doc("a person stops being one when its summed votes fall below this (0: P = 0.5); below person_confirm");
+    c.param<std::int64_t>("person_min_votes", d.min_votes).range(1, 100000)
+        .doc("classifier votes (clusters with a probability that updated the track) before it can be a person");
+    c.param<double>("person_max_evidence", d.max_evidence).above(0).unit("log-odds")
+        .doc("the summed votes are clamped to [-this, this], so that a long history can still be overturned");
+    c.param<double>("person_probability_floor", d.probability_floor).above(0).below(0.5)
+        .doc("P(human) is clamped to [floor, 1 - floor] before its log-odds are taken: one scan weighs at most "
+             "ln((1 - floor) / floor) (4.6 for 0.01)");
   }
 
   static void validate(const Params& p, std::vector<ParamIssue>& issues) {
     for (const auto& problem : config_from(p).problems()) issues.push_back({problem.field, problem.message});
+    for (const auto& problem : person_rules_from(p).problems()) issues.push_back({problem.field, problem.message});
   }
 
   void open(StageContext& ctx, const Params& p) override {
@@ -132,6 +174,11 @@ class UkfTrackerStage : public Stage {
       tracker_ = std::make_unique<trk::MultiTargetTracker>(config_from(p));
     } catch (const std::invalid_argument& e) {
       throw ParamError("filter", e.what());
+    }
+    try {
+      people_ = std::make_unique<trk::PersonEvidence>(person_rules_from(p));
+    } catch (const std::invalid_argument& e) {
+      throw ParamError("person_confirm", e.what());
     }
     min_points_ = std::size_t(p.get<std::int64_t>("min_points"));
     observe_human_ = p.get<std::string>("observe") == "human";
@@ -146,15 +193,7 @@ class UkfTrackerStage : public Stage {
     const bool has_centroids = in.centroids.size() == in.size();
     if (!has_centroids && in.size() > 0 && !in.cloud)
       throw std::runtime_error(fmt::format("frame {}: the cluster list has no centroids and no cloud to compute them from", seq));
-    std::shared_ptr<const Detections> detections;
-    if (observe_human_) {
-      detections = f.in_ptr<Detections>("detections");
-      if (!detections)
-        throw std::runtime_error(fmt::format("frame {}: observe: human needs the detections input, and none arrived", seq));
-      if (detections->human.size() != in.size())
-        throw std::runtime_error(fmt::format("frame {}: the detections judge {} clusters but the cluster list has {}", seq,
-                                             detections->human.size(), in.size()));
-    }
+    const std::shared_ptr<const Detections> detections = detections_of(f, in);
 
     const Pose3 pose = in.header.has_pose ? in.header.sensor_pose : Pose3{};
     const PlaneTransform to_world(pose);
@@ -162,7 +201,7 @@ class UkfTrackerStage : public Stage {
     for (std::size_t k = 0; k < in.size(); ++k) {
       const auto members = in.points_of(k);
       if (members.size() < min_points_) continue;
-      if (detections && !detections->human[k]) continue;
+      if (observe_human_ && !detections->human[k]) continue;
       const std::array<float, 3> c = has_centroids ? in.centroids[k] : centroid_of(*in.cloud, members, seq, k);
       trk::Observation o;
       o.cluster = std::int32_t(k);
@@ -177,23 +216,29 @@ class UkfTrackerStage : public Stage {
            trk::to_string(r.verdict), r.rejected_observations);
     else if (r.rejected_observations > 0)
       warn("frame {}: {} cluster centroids are not finite and are ignored", seq, r.rejected_observations);
+    if (detections) vote(*detections, seq);
+    last_header_ = in.header;
+    emit(f, in.header, r.ended);
+  }
 
-    auto& out = f.emplace<TrackList>("tracks");
-    out.header = in.header;
-    out.tracks.reserve(tracker_->tracks().size());
-    for (const trk::Track& t : tracker_->tracks())
-      out.tracks.push_back({t.id, to_point(t.history.back()), t.age, t.misses, t.hits});
-    out.ended.reserve(r.ended.size());
-    for (const trk::Track& t : r.ended) {
-      TrackHistory& h = out.ended.emplace_back();
-      h.id = t.id;
-      h.points.reserve(t.history.size());
-      for (std::size_t i = 0; i < t.history.size(); ++i) h.points.push_back(to_point(t.history[i]));
+  // The end of the stream: every track still alive ends here, on both outputs, in one more
+  // list with the last frame's header and no live tracks.
+  void finish(FrameContext& f) override {
+    if (!last_header_) return;  // no frame ever arrived: nothing was tracked
+    auto& all = f.emplace<TrackList>("tracks");
+    auto& people = f.emplace<TrackList>("people");
+    all.header = people.header = *last_header_;
+    for (const trk::Track& t : tracker_->tracks()) {
+      all.ended.push_back(history_of(t));
+      if (people_->state(t.id).ever_person) people.ended.push_back(all.ended.back());
     }
+    flushed_ = all.ended.size();
+    flushed_people_ = people.ended.size();
   }
 
   void reset() override {
     if (tracker_) tracker_->reset();
+    if (people_) people_->reset();
   }
 
   nlohmann::json metrics() const override {
@@ -212,10 +257,70 @@ class UkfTrackerStage : public Stage {
             {"matched_observations", c.matched},
             {"rejected_observations", c.rejected_observations},
             {"rejected_frames", c.rejected_frames},
-            {"covariance_repairs", c.covariance_repairs}};
+            {"covariance_repairs", c.covariance_repairs},
+            {"ended_at_end_of_stream", flushed_},
+            {"person_votes", person_votes_},
+            {"unvoted_observations", unvoted_},
+            {"people_confirmed", people_confirmed_},
+            {"people_released", people_released_},
+            {"people_ended_at_end_of_stream", flushed_people_}};
   }
 
  private:
+  // The detections when they arrived (always needed with observe: human), checked against
+  // the clusters they should judge.
+  std::shared_ptr<const Detections> detections_of(const FrameContext& f, const ClusterList& in) const {
+    const std::uint64_t seq = in.header.sequence;
+    auto d = f.in_ptr<Detections>("detections");
+    if (!d) {
+      if (observe_human_)
+        throw std::runtime_error(fmt::format("frame {}: observe: human needs the detections input, and none arrived", seq));
+      return d;
+    }
+    if (d->human.size() != in.size() || d->probability.size() != in.size())
+      throw std::runtime_error(fmt::format("frame {}: the detections judge {} clusters ({} probabilities) but the "
+                                           "cluster list has {}", seq, d->human.size(), d->probability.size(),
+                                           in.size()));
+    return d;
+  }
+
+  // Each track a cluster updated this frame gets that cluster's P(human) as a vote. A frame the
+  // tracker rejected updated nothing (its tracks' last sample is older) and gives no vote.
+  void vote(const Detections& d, std::uint64_t seq) {
+    for (const trk::Track& t : tracker_->tracks()) {
+      const trk::TrackSample& now = t.history.back();
+      if (now.sequence != seq || now.cluster < 0) continue;
+      const bool was = people_->is_person(t.id);
+      if (!people_->vote(t.id, d.probability[std::size_t(now.cluster)])) {
+        ++unvoted_;
+        continue;
+      }
+      ++person_votes_;
+      const trk::PersonState s = people_->state(t.id);
+      if (!was && s.person) ++people_confirmed_;
+      if (was && !s.person) ++people_released_;
+    }
+  }
+
+  // Both outputs of a frame: every live track and the deleted ones on `tracks`; the people
+  // among them on `people` (a deleted track that ever was a person ends there too).
+  void emit(FrameContext& f, const FrameHeader& header, const std::vector<trk::Track>& ended) {
+    auto& all = f.emplace<TrackList>("tracks");
+    auto& people = f.emplace<TrackList>("people");
+    all.header = people.header = header;
+    all.tracks.reserve(tracker_->tracks().size());
+    for (const trk::Track& t : tracker_->tracks()) {
+      all.tracks.push_back({t.id, to_point(t.history.back()), t.age, t.misses, t.hits});
+      if (people_->is_person(t.id)) people.tracks.push_back(all.tracks.back());
+    }
+    all.ended.reserve(ended.size());
+    for (const trk::Track& t : ended) {
+      all.ended.push_back(history_of(t));
+      if (people_->state(t.id).ever_person) people.ended.push_back(all.ended.back());
+      people_->forget(t.id);
+    }
+  }
+
   static std::array<float, 3> centroid_of(const PointCloud& cloud, std::span<const std::uint32_t> members,
                                           std::uint64_t seq, std::size_t k) {
     double sum[3] = {0, 0, 0};
@@ -242,6 +347,10 @@ class UkfTrackerStage : public Stage {
   }
 
   std::unique_ptr<trk::MultiTargetTracker> tracker_;
+  std::unique_ptr<trk::PersonEvidence> people_;
+  std::optional<FrameHeader> last_header_;  // of the last frame, for the end-of-stream lists
+  std::uint64_t person_votes_ = 0, unvoted_ = 0, people_confirmed_ = 0, people_released_ = 0;
+  std::uint64_t flushed_ = 0, flushed_people_ = 0;
   const Logger* log_ = nullptr;
   std::size_t min_points_ = 1;
   bool observe_human_ = false;

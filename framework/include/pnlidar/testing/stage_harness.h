@@ -50,6 +50,9 @@ class StageHarness {
   PNLIDAR_API void push(const std::string& port, Packet p);
   // Runs one frame with what was pushed; false when the stage (a source) ended.
   PNLIDAR_API bool run();
+  // The end of the stream: the stage's finish(), with nothing on its inputs (pushes are
+  // dropped). Its outputs are then read back as after run(). No run() may follow.
+  PNLIDAR_API void finish();
   PNLIDAR_API Packet output_packet(const std::string& port) const;
   // What the stage announced for output `port` in open() (null if nothing).
   PNLIDAR_API const nlohmann::json& output_description(const std::string& port) const;
@@ -68,7 +71,7 @@ class StageHarness {
   }
   PNLIDAR_API void reset();
   PNLIDAR_API void close();
-  PNLIDAR_API nlohmann::json metrics();  // closes first
+  PNLIDAR_API nlohmann::json metrics();  // closes first (which runs finish() if it has not run)
   PNLIDAR_API Executor& executor();
 
  private:

@@ -33,8 +33,8 @@ struct TrackState {
 };
 
 // The tracker's output for one frame: the live tracks, and the full history of every track
-// deleted this frame. (Tracks still alive when the stream ends are not emitted: stages have
-// no end-of-stream call; the tracker counts them in its metrics.)
+// deleted this frame. At the end of the stream (Stage::finish) a tracker emits one more list,
+// with the last frame's header, no live tracks, and in `ended` every track still alive then.
 struct PNLIDAR_API TrackList : Payload {
   PNLIDAR_PAYLOAD("pnlidar.TrackList");
   nlohmann::json to_json() const override;

@@ -218,9 +218,27 @@ TEST(TrackingEvaluator, RefusesScoredObjectsWithoutIdsAndRepeatedTrackIds) {
   }
 }
 
+TEST(TrackingEvaluator, ScoresOnlyTheFramesOfItsSequenceRange) {
+  testing::StageHarness h(stage("frame: world, sequence_range: [10, 11]"));
+  for (std::uint64_t seq : {5, 10, 11, 12}) {
+    h.push("truth", truth_of(header(seq, {}), {person(1, 0, 0)}));
+    // Right only on the scored frames; the others would be a miss and a false positive each.
+    const double x = seq == 10 || seq == 11 ? 0.0 : 9.0;
+    h.push("tracks", tracks_of(header(seq, {}), {track(7, x, 0)}));
+    h.run();
+  }
+  auto m = h.metrics()["stage"];
+  EXPECT_EQ(m["frames"], 2);
+  EXPECT_EQ(m["frames_outside_sequence_range"], 2);
+  EXPECT_EQ(m["fp"], 0);
+  EXPECT_EQ(m["fn"], 0);
+  EXPECT_DOUBLE_EQ(m["mota"].get<double>(), 1.0);
+}
+
 TEST(TrackingEvaluator, RefusesBadParameters) {
   for (const char* bad : {"max_distance: 0", "max_visibility: 3", "min_points: -1", "min_track_hits: -2",
-                          "frame: map"})
+                          "frame: map", "sequence_range: [5, 4]", "sequence_range: [-1, -1]",
+                          "sequence_range: [1]"})
     EXPECT_FALSE(testing::StageHarness::validate(stage(bad)).empty()) << bad;
   EXPECT_TRUE(testing::StageHarness::validate(stage("max_distance: 1.0, frame: world")).empty());
 }

@@ -171,6 +171,135 @@ TEST(UkfTrackerStage, ObserveHumanUsesOnlyClustersTheDetectionsFlag) {
   EXPECT_THROW(h.run(), std::exception);
 }
 
+// Two clusters standing still; the classifier calls the first human (p_first) and the second
+// not (0.1).
+std::shared_ptr<Detections> verdicts(const std::shared_ptr<ClusterList>& list, std::vector<float> p,
+                                     std::int64_t round = 0) {
+  auto det = std::make_shared<Detections>();
+  det->header = list->header;
+  det->clusters = list;
+  det->probability = std::move(p);
+  for (float q : det->probability) det->human.push_back(q > 0.5f);
+  det->model_round = round;
+  return det;
+}
+
+std::vector<std::int64_t> ids_of(const std::vector<TrackState>& tracks) {
+  std::vector<std::int64_t> ids;
+  for (const TrackState& t : tracks) ids.push_back(t.id);
+  return ids;
+}
+
+TEST(UkfTrackerStage, PeopleAreTheTracksTheClassifiersVotesConfirm) {
+  StageHarness h("{type: trackers.ukf, params: {birth_hits: 1}}");
+  for (int k = 0; k < 4; ++k) {
+    auto list = clusters(std::uint64_t(k), 0.1 * k, {}, true, {{3, 0, 0}, {6, 2, 0}});
+    h.push("clusters", list);
+    h.push("detections", verdicts(list, {0.9f, 0.1f}));
+    h.run();
+    auto all = h.output<TrackList>("tracks");
+    auto people = h.output<TrackList>("people");
+    ASSERT_TRUE(all && people);
+    EXPECT_EQ(people->header.sequence, std::uint64_t(k));
+    EXPECT_EQ(ids_of(all->tracks), (std::vector<std::int64_t>{1, 2})) << "frame " << k;
+    // Born at frame 0 (its first vote); three votes of 0.9 make 6.6 >= 4 at frame 2.
+    EXPECT_EQ(ids_of(people->tracks), k >= 2 ? std::vector<std::int64_t>{1} : std::vector<std::int64_t>{})
+        << "frame " << k;
+  }
+  const nlohmann::json m = h.metrics()["stage"];
+  EXPECT_EQ(m["person_votes"], 8);
+  EXPECT_EQ(m["people_confirmed"], 1);
+  EXPECT_EQ(m["people_released"], 0);
+}
+
+TEST(UkfTrackerStage, FramesWithoutAModelGiveNoVote) {
+  StageHarness h("{type: trackers.ukf, params: {birth_hits: 1}}");
+  const float nan = std::nanf("");
+  for (int k = 0; k < 5; ++k) {
+    auto list = clusters(std::uint64_t(k), 0.1 * k, {}, true, {{3, 0, 0}});
+    h.push("clusters", list);
+    // No model for the first three frames, then a sure human: two votes are not three.
+    h.push("detections", k < 3 ? verdicts(list, {nan}, -1) : verdicts(list, {0.99f}));
+    h.run();
+    EXPECT_TRUE(h.output<TrackList>("people")->tracks.empty()) << "frame " << k;
+  }
+  const nlohmann::json m = h.metrics()["stage"];
+  EXPECT_EQ(m["unvoted_observations"], 3);
+  EXPECT_EQ(m["person_votes"], 2);
+}
+
+TEST(UkfTrackerStage, AtTheEndOfTheStreamEveryLiveTrackEnds) {
+  StageHarness h("{type: trackers.ukf, params: {birth_hits: 1}}");
+  for (int k = 0; k < 5; ++k) {
+    auto list = clusters(std::uint64_t(10 + k), 0.1 * k, {}, true, {{3, 0, 0}, {6, 2, 0}});
+    h.push("clusters", list);
+    h.push("detections", verdicts(list, {0.9f, 0.1f}));
+    h.run();
+  }
+  h.finish();
+  auto all = h.output<TrackList>("tracks");
+  auto people = h.output<TrackList>("people");
+  ASSERT_TRUE(all && people);
+  EXPECT_EQ(all->header.sequence, 14u);  // the last frame's header
+  EXPECT_TRUE(all->tracks.empty());
+  ASSERT_EQ(all->ended.size(), 2u);
+  EXPECT_EQ(all->ended[0].id, 1);
+  EXPECT_EQ(all->ended[1].id, 2);
+  ASSERT_EQ(all->ended[0].points.size(), 5u);  // frames 10 to 14, its whole life
+  EXPECT_EQ(all->ended[0].points.front().sequence, 10u);
+  EXPECT_EQ(all->ended[0].points.back().sequence, 14u);
+  EXPECT_NEAR(all->ended[1].points.back().x, 6.0, 0.01);  // the unscented range bias, as above
+  // Only the person ends on the people output.
+  EXPECT_TRUE(people->tracks.empty());
+  ASSERT_EQ(people->ended.size(), 1u);
+  EXPECT_EQ(people->ended[0].id, 1);
+  const nlohmann::json m = h.metrics()["stage"];
+  EXPECT_EQ(m["ended_at_end_of_stream"], 2);
+  EXPECT_EQ(m["people_ended_at_end_of_stream"], 1);
+  EXPECT_EQ(m["live_at_end"], 2);
+}
+
+TEST(UkfTrackerStage, APersonDeletedMidStreamEndsOnThePeopleOutputToo) {
+  StageHarness h("{type: trackers.ukf, params: {birth_hits: 1, max_misses: 2, filter: kalman, observation: cartesian}}");
+  for (int k = 0; k < 4; ++k) {
+    auto list = clusters(std::uint64_t(k), 0.1 * k, {}, true, {{3, 0, 0}});
+    h.push("clusters", list);
+    h.push("detections", verdicts(list, {0.95f}));
+    h.run();
+  }
+  ASSERT_EQ(h.output<TrackList>("people")->tracks.size(), 1u);
+  std::shared_ptr<const TrackList> people;
+  for (int k = 4; k < 6; ++k) {
+    h.push("clusters", clusters(std::uint64_t(k), 0.1 * k, {}, true, {}));
+    h.run();
+    people = h.output<TrackList>("people");
+  }
+  EXPECT_TRUE(people->tracks.empty());
+  ASSERT_EQ(people->ended.size(), 1u);
+  EXPECT_EQ(people->ended[0].id, 1);
+  EXPECT_EQ(people->ended[0].points.size(), 6u);
+  // Nothing is left to end at the end of the stream.
+  h.finish();
+  EXPECT_TRUE(h.output<TrackList>("people")->ended.empty());
+  EXPECT_TRUE(h.output<TrackList>("tracks")->ended.empty());
+}
+
+TEST(UkfTrackerStage, DetectionsOfAnotherClusterListAreAnError) {
+  StageHarness h("{type: trackers.ukf}");
+  auto one = clusters(1, 0.0, {}, true, {{3, 0, 0}});
+  auto two = clusters(1, 0.0, {}, true, {{3, 0, 0}, {5, 0, 0}});
+  h.push("clusters", one);
+  h.push("detections", verdicts(two, {0.9f, 0.9f}));
+  try {
+    h.run();
+    FAIL() << "a mismatched detections list was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("stage 'stage' (trackers.ukf): frame 0: frame 1: the detections judge 2"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(UkfTrackerStage, BadListsAreErrorsAndBadCentroidsAreSkipped) {
   StageHarness h("{type: trackers.ukf, params: {birth_hits: 1}}");
   auto bad = clusters(1, 0.0, {}, true, {{3, 0, 0}});
@@ -206,6 +335,12 @@ TEST(UkfTrackerStage, CrossParameterRulesFailValidation) {
   EXPECT_FALSE(StageHarness::validate("{type: trackers.ukf, params: {sigma_points: [1, 2, -4]}}").empty());
   EXPECT_FALSE(StageHarness::validate("{type: trackers.ukf, params: {gate_probability: 1.0}}").empty());
   EXPECT_FALSE(StageHarness::validate("{type: trackers.ukf, params: {association: hungarain}}").empty());
+  const Diagnostics people = StageHarness::validate("{type: trackers.ukf, params: {person_release: 5}}");
+  ASSERT_EQ(people.size(), 1u);
+  EXPECT_NE(people.str().find("person_release"), std::string::npos) << people.str();
+  EXPECT_NE(people.str().find("below person_confirm"), std::string::npos) << people.str();
+  EXPECT_FALSE(StageHarness::validate("{type: trackers.ukf, params: {person_confirm: 20}}").empty());
+  EXPECT_FALSE(StageHarness::validate("{type: trackers.ukf, params: {person_probability_floor: 0.6}}").empty());
 }
 
 }  // namespace
