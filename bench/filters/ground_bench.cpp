@@ -1,0 +1,119 @@
+// filters.ground_patch on one core, next to the other ground stages: simulated VLP-16 scans of
+// the stationary atrium (frames 0, 100, ..., 2400, 28.6k points) and the same hall seen by an
+// HDL-64E (10 frames 250 apart, 131k points). "Core/" calls pnlidar::seg::PatchGround alone;
+// "Stage/" runs the plugins through StageHarness (both output clouds, framework overhead).
+//
+// Each iteration processes one scan; the scans cycle. Reported over the iterations: median
+// and 95th percentile wall time (median_ms, p95_ms) and the thread's median CPU time
+// (cpu_median_ms: what counts on a shared machine).
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+#include <ctime>
+#include <map>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "patch_ground.h"
+#include "pnlidar/sim/simulator.hpp"
+#include "pnlidar/testing/stage_harness.h"
+#include "pnlidar/types/point_cloud.h"
+
+namespace {
+
+using pnlidar::Point;
+using pnlidar::PointCloud;
+using pnlidar::testing::StageHarness;
+using Clock = std::chrono::steady_clock;
+
+const std::vector<std::shared_ptr<PointCloud>>& scans(const std::string& sensor) {
+  static std::map<std::string, std::vector<std::shared_ptr<PointCloud>>> cache;
+  auto it = cache.find(sensor);
+  if (it != cache.end()) return it->second;
+  pnlidar::sim::Scenario scenario =
+      pnlidar::sim::load_scenario(std::string(PNLIDAR_SIM_SCENARIO_DIR) + "/atrium_stationary.yaml");
+  scenario.sensor = pnlidar::sim::sensor_by_name(sensor);
+  pnlidar::sim::Simulator simulator(std::move(scenario), 1);
+  const std::size_t count = sensor == "vlp16" ? 25 : 10, step = sensor == "vlp16" ? 100 : 250;
+  std::vector<std::shared_ptr<PointCloud>> out;
+  pnlidar::sim::Frame frame;
+  for (std::size_t k = 0; k < count; ++k) {
+    simulator.render(k * step, frame);
+    auto cloud = std::make_shared<PointCloud>();
+    cloud->header.sequence = frame.sequence;
+    cloud->header.sensor = sensor;
+    cloud->points.resize(frame.points.size());
+    std::memcpy(cloud->points.data(), frame.points.data(), frame.points.size() * sizeof(Point));
+    out.push_back(std::move(cloud));
+  }
+  return cache.emplace(sensor, std::move(out)).first->second;
+}
+
+double thread_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
+}
+
+double percentile(std::vector<double>& v, double q) {
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, std::size_t(q * double(v.size())))];
+}
+
+template <class F>
+void timed(benchmark::State& state, const std::vector<std::shared_ptr<PointCloud>>& clouds, F&& process) {
+  std::vector<double> wall, cpu;
+  wall.reserve(1 << 16);
+  cpu.reserve(1 << 16);
+  std::size_t i = 0;
+  double points = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ % clouds.size();
+    const double c0 = thread_cpu_ms();
+    const auto t0 = Clock::now();
+    process(k);
+    const auto t1 = Clock::now();
+    cpu.push_back(thread_cpu_ms() - c0);
+    wall.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    points += double(clouds[k]->points.size());
+  }
+  state.counters["median_ms"] = percentile(wall, 0.5);
+  state.counters["p95_ms"] = percentile(wall, 0.95);
+  state.counters["cpu_median_ms"] = percentile(cpu, 0.5);
+  state.counters["points"] = points / double(wall.size());
+}
+
+void Core_GroundPatch(benchmark::State& state, const std::string& sensor) {
+  const auto& clouds = scans(sensor);
+  pnlidar::seg::PatchGround ground;
+  timed(state, clouds, [&](std::size_t k) {
+    ground.classify(std::span<const Point>(clouds[k]->points));
+    benchmark::DoNotOptimize(ground.ground_count());
+  });
+}
+
+void Stage(benchmark::State& state, const std::string& sensor, const char* type) {
+  const auto& clouds = scans(sensor);
+  StageHarness h(std::string("type: ") + type);
+  timed(state, clouds, [&](std::size_t k) {
+    h.push("cloud", clouds[k]);
+    h.run();
+    benchmark::DoNotOptimize(h.output<PointCloud>("cloud")->points.size());
+  });
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(Core_GroundPatch, vlp16, std::string("vlp16"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Core_GroundPatch, hdl64e, std::string("hdl64e"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Stage, GroundPatch_vlp16, std::string("vlp16"), "filters.ground_patch")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Stage, GroundPatch_hdl64e, std::string("hdl64e"), "filters.ground_patch")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Stage, GroundGpf_vlp16, std::string("vlp16"), "filters.ground_gpf")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Stage, GroundZ_vlp16, std::string("vlp16"), "filters.ground_z")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Stage, GroundAngle_vlp16, std::string("vlp16"), "filters.ground_angle")->Unit(benchmark::kMillisecond);
+
+BENCHMARK_MAIN();
