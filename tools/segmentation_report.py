@@ -59,12 +59,13 @@ def table(paths):
             if m.get("kind") != "segmentation":
                 continue
             evaluator = stage_by_name(run, name)
-            cluster = producer_of(run, evaluator["inputs"]["clusters"])
+            cluster, refined = clusterer_behind(run, evaluator["inputs"]["clusters"])
             ground = producer_of(run, cluster["inputs"]["cloud"])
             if ground is not None and not ground["type"].startswith("filters."):
                 ground = None
             rows.append([
-                cluster["type"].split(".")[1] + (" (pcl)" if cluster["params"].get("implementation") == "pcl" else ""),
+                cluster["type"].split(".")[1] + (" (pcl)" if cluster["params"].get("implementation") == "pcl" else "")
+                + (" + refine" if refined else ""),
                 describe_ground(ground),
                 f"{cluster['params']['min_points']}/{cluster['params']['max_points']:,}",
                 describe_threshold(cluster),
@@ -79,6 +80,15 @@ def table(paths):
         print("  ".join(c.ljust(w) for c, w in zip(r, widths)).rstrip())
 
 
+def clusterer_behind(run, stream):
+    """The clustering stage that made `stream`, through any clustering.refine stages, and
+    whether a refinement was on the way."""
+    stage, refined = producer_of(run, stream), False
+    while stage["type"] == "clustering.refine":
+        stage, refined = producer_of(run, stage["inputs"]["clusters"]), True
+    return stage, refined
+
+
 def frame_times(path):
     with open(os.path.join(path, "frame_times.csv")) as f:
         return list(csv.DictReader(f))
@@ -90,9 +100,15 @@ def method_times(run, rows):
     for s in run["stages"]:
         if not s["type"].startswith("clustering."):
             continue
-        ground = producer_of(run, s["inputs"]["cloud"])
-        parts = [s["name"]] + ([ground["name"]] if ground and ground["type"].startswith("filters.") else [])
-        label = s["type"].split(".")[1] + (" (pcl)" if s["params"].get("implementation") == "pcl" else "")
+        parts = [s["name"]]
+        clusterer = s
+        if s["type"] == "clustering.refine":  # the clusterer and its ground removal, then the refinement
+            clusterer, _ = clusterer_behind(run, s["inputs"]["clusters"])
+            parts.append(clusterer["name"])
+        ground = producer_of(run, clusterer["inputs"]["cloud"])
+        parts += [ground["name"]] if ground and ground["type"].startswith("filters.") else []
+        label = clusterer["type"].split(".")[1] + (" (pcl)" if clusterer["params"].get("implementation") == "pcl" else "")
+        label += " + refine" if s["type"] == "clustering.refine" else ""
         ms = [sum(float(r[p]) for p in parts) for r in rows if all(r[p] for p in parts)]
         out[label] = ms
     return out

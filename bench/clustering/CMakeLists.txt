@@ -9,3 +9,10 @@ if(TARGET pnlidar_clustering_pcl AND TARGET pnlidar::simulator_core)
     PNLIDAR_SIM_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/pipelines/scenarios"
     PNLIDAR_SHARED_DATA_DIR="${_shared_data}")
 endif()
+
+# clustering.refine next to the adaptive clusterer, on the same simulated scans.
+if(TARGET pnlidar_refine_core AND TARGET pnlidar::simulator_core)
+  add_executable(refine_bench refine_bench.cpp)
+  target_link_libraries(refine_bench PRIVATE pnlidar_refine_core pnlidar::simulator_core benchmark::benchmark)
+  target_compile_definitions(refine_bench PRIVATE PNLIDAR_SIM_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/pipelines/scenarios")
+endif()

@@ -20,9 +20,12 @@ stages:
   - name: cluster
     type: clustering.adaptive
     inputs: {cloud: ground.cloud}
+  - name: refine
+    type: clustering.refine
+    inputs: {clusters: cluster.clusters}
   - name: candidates
     type: filters.human_size
-    inputs: {clusters: cluster.clusters}
+    inputs: {clusters: refine.clusters}
   - name: features
     type: features.cluster
     inputs: {clusters: candidates.clusters}

@@ -35,6 +35,40 @@ stages:
   - name: depth
     type: clustering.depth
     inputs: {cloud: ground_angle.cloud}
+  # Each clusterer's clusters repaired by clustering.refine, with the HDL-64E's geometry
+  # (0.4 deg between rings, about 0.09 deg between returns at 10 Hz).
+  - name: refine_adaptive
+    type: clustering.refine
+    inputs: {clusters: adaptive.clusters}
+    params: {vertical_resolution_deg: 0.4, azimuth_resolution_deg: 0.09}
+  - name: refine_euclidean
+    type: clustering.refine
+    inputs: {clusters: euclidean.clusters}
+    params: {vertical_resolution_deg: 0.4, azimuth_resolution_deg: 0.09}
+  - name: refine_run
+    type: clustering.refine
+    inputs: {clusters: run.clusters}
+    params: {vertical_resolution_deg: 0.4, azimuth_resolution_deg: 0.09}
+  - name: refine_depth
+    type: clustering.refine
+    inputs: {clusters: depth.clusters}
+    params: {vertical_resolution_deg: 0.4, azimuth_resolution_deg: 0.09}
+  - name: seg_adaptive_refined
+    type: eval.segmentation
+    inputs: {clusters: refine_adaptive.clusters, truth: source.truth}
+    params: {classes: [pedestrian, cyclist]}
+  - name: seg_euclidean_refined
+    type: eval.segmentation
+    inputs: {clusters: refine_euclidean.clusters, truth: source.truth}
+    params: {classes: [pedestrian, cyclist]}
+  - name: seg_run_refined
+    type: eval.segmentation
+    inputs: {clusters: refine_run.clusters, truth: source.truth}
+    params: {classes: [pedestrian, cyclist]}
+  - name: seg_depth_refined
+    type: eval.segmentation
+    inputs: {clusters: refine_depth.clusters, truth: source.truth}
+    params: {classes: [pedestrian, cyclist]}
   - name: seg_adaptive
     type: eval.segmentation
     inputs: {clusters: adaptive.clusters, truth: source.truth}

@@ -20,3 +20,11 @@ stages:
   - name: segmentation
     type: eval.segmentation
     inputs: {clusters: cluster.clusters, truth: source.truth}
+  # The same clusters repaired by clustering.refine (people split from what stands beside
+  # them, floor residue removed, pieces of one person joined), scored the same way.
+  - name: refine
+    type: clustering.refine
+    inputs: {clusters: cluster.clusters}
+  - name: segmentation_refined
+    type: eval.segmentation
+    inputs: {clusters: refine.clusters, truth: source.truth}

@@ -41,6 +41,7 @@ std::vector<HumanOutcome> SegmentationScore::add_frame(std::span<const std::int3
   std::sort(pairs_.begin(), pairs_.end());
 
   std::vector<HumanOutcome> outcomes(humans.size(), HumanOutcome::Missed);
+  majority_.assign(humans.size(), -1);
   std::size_t k = 0;
   while (k < pairs_.size()) {
     const std::uint32_t h = std::uint32_t(pairs_[k] >> 32);
@@ -54,6 +55,7 @@ std::vector<HumanOutcome> SegmentationScore::add_frame(std::span<const std::int3
       if (double(count) >= rules_.over_fraction * labelled) ++holding;
       if (count > best_count) best_count = count, best_cluster = c;
     }
+    majority_[h] = std::int32_t(best_cluster);
     if (holding >= 2) outcomes[h] = HumanOutcome::OverSegmented;
     else if (double(cluster_sizes[best_cluster]) > rules_.under_ratio * labelled) outcomes[h] = HumanOutcome::UnderSegmented;
     else outcomes[h] = HumanOutcome::Correct;

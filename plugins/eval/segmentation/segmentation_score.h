@@ -43,6 +43,9 @@ class SegmentationScore {
                                       std::span<const std::uint32_t> cluster_sizes,
                                       std::span<const HumanToScore> humans);
 
+  // The cluster holding most of each person of the last frame (-1: missed), in its order.
+  std::span<const std::int32_t> last_majority_clusters() const { return majority_; }
+
   const SegmentationCounts& total() const { return total_; }
   const SegmentationCounts& band(std::size_t i) const { return bands_[i]; }
   static std::size_t band_of(double range_m);
@@ -51,7 +54,8 @@ class SegmentationScore {
   SegmentationRules rules_;
   SegmentationCounts total_;
   std::array<SegmentationCounts, kBandEdges.size() + 1> bands_{};
-  std::vector<std::uint64_t> pairs_;  // (human slot << 32 | cluster) per clustered human point
+  std::vector<std::uint64_t> pairs_;
+  std::vector<std::int32_t> majority_;  // (human slot << 32 | cluster) per clustered human point
 };
 
 }  // namespace pnlidar::eval

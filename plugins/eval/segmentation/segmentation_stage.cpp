@@ -1,7 +1,9 @@
 // eval.segmentation: how each labelled person came out of the clusterer (correct, missed,
 // over- or under-segmented), by range band.
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <unordered_map>
 
 #include <fmt/format.h>
@@ -99,7 +101,10 @@ class SegmentationEvaluator : public Stage {
       if (labelled < min_points_) continue;
       humans_.push_back({b.id, std::hypot(b.object->centroid[0], b.object->centroid[1]), labelled});
     }
-    score_.add_frame(*ids, cluster_of_point_, cluster_sizes_, humans_);
+    const auto outcomes = score_.add_frame(*ids, cluster_of_point_, cluster_sizes_, humans_);
+    for (std::size_t h = 0; h < outcomes.size(); ++h)
+      if (outcomes[h] == eval::HumanOutcome::UnderSegmented)
+        count_intruders(clusters, *ids, truth.point_class, humans_[h].id, score_.last_majority_clusters()[h]);
   }
 
   nlohmann::json metrics() const override {
@@ -109,10 +114,37 @@ class SegmentationEvaluator : public Stage {
     static const char* names[] = {"0-10", "10-20", "20+"};
     j["bands"] = nlohmann::json::object();
     for (std::size_t i = 0; i < 3; ++i) j["bands"][names[i]] = counts_json(score_.band(i));
+    nlohmann::json with = {{"other_object", under_with_object_}, {"scene", under_with_scene_}};
+    for (const auto& [code, n] : under_with_scene_class_) with["scene_by_class"][std::to_string(code)] = n;
+    j["under_segmented_with"] = with;
     return j;
   }
 
  private:
+  // What an under-segmented person was merged with: the larger share of the foreign points
+  // in its cluster, another labelled object or the unlabelled scene (by point class code,
+  // where the truth has one: the source documents its codes).
+  void count_intruders(const ClusterList& clusters, const std::vector<std::int32_t>& ids,
+                       const std::vector<std::uint8_t>& point_class, std::int32_t person, std::int32_t cluster) {
+    if (cluster < 0) return;
+    std::uint32_t object = 0, scene = 0;
+    class_votes_.assign(256, 0);
+    for (std::uint32_t i : clusters.points_of(std::size_t(cluster))) {
+      const std::uint32_t original = clusters.cloud->original_index(i);
+      const std::int32_t id = ids[original];
+      if (id == person) continue;
+      if (id > 0) ++object;
+      else ++scene, ++class_votes_[original < point_class.size() ? point_class[original] : 0];
+    }
+    if (object >= scene) {
+      ++under_with_object_;
+      return;
+    }
+    ++under_with_scene_;
+    if (!point_class.empty())
+      ++under_with_scene_class_[int(std::max_element(class_votes_.begin(), class_votes_.end()) - class_votes_.begin())];
+  }
+
   struct HumanBox {
     std::int32_t id;
     const ObjectTruth* object;
@@ -132,6 +164,9 @@ class SegmentationEvaluator : public Stage {
   std::vector<std::uint32_t> cluster_sizes_;
   std::unordered_map<std::int32_t, std::uint32_t> counts_;
   std::vector<eval::HumanToScore> humans_;
+  std::vector<std::uint32_t> class_votes_;
+  std::uint64_t under_with_object_ = 0, under_with_scene_ = 0;
+  std::map<int, std::uint64_t> under_with_scene_class_;
 };
 
 }  // namespace pnlidar::plugins

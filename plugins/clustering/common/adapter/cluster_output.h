@@ -26,11 +26,12 @@ inline clustering::CloudView view_of(const PointCloud& cloud) {
   return {cloud.points.empty() ? nullptr : &cloud.points.front().x, cloud.points.size(), sizeof(Point) / sizeof(float)};
 }
 
-// Emits `found` on port "clusters": cloud = the input itself, header = the cloud's header.
+// Emits `found` on port "clusters": cloud = the input itself, header = `header` (by default
+// the cloud's).
 inline void emit_clusters(FrameContext& f, const std::shared_ptr<const PointCloud>& cloud,
-                          const clustering::Clusters& found) {
+                          const clustering::Clusters& found, const FrameHeader* header = nullptr) {
   ClusterList& out = f.emplace<ClusterList>("clusters");
-  out.header = cloud->header;
+  out.header = header ? *header : cloud->header;
   out.cloud = cloud;
   out.indices.reserve(found.indices.size());
   out.offsets.reserve(found.size() + 1);

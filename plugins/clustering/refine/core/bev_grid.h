@@ -1,0 +1,99 @@
+#pragma once
+
+// A sparse top-down grid over the points of one cluster: square cells, only the occupied
+// ones stored, points bucketed per cell by a counting sort. Cells are found by a dense
+// index over the cluster's box when that box is small, and by an open-addressing hash
+// otherwise, so a cluster spread over a whole hall (a ring of floor with people on it)
+// costs what its points cost, at full resolution. Both give the same cells and ids. Buffers
+// are kept between builds: no allocation per frame once the largest cluster has been seen.
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "pnlidar/clustering/types.h"
+
+namespace pnlidar::refine {
+
+struct Box {
+  float lo[3], hi[3];
+};
+
+class BevGrid {
+ public:
+  static constexpr std::int32_t kNone = -1;
+
+  // Bins `members` (indices into `cloud`; `box` their bounds). Cell ids are given in the
+  // order in which the members first reach them, so the same members in the same order
+  // give the same grid.
+  void build(const clustering::CloudView& cloud, std::span<const std::uint32_t> members, float cell, const Box& box);
+
+  float cell() const { return cell_; }
+  std::size_t cells() const { return column_.size(); }
+  int column(std::size_t c) const { return column_[c]; }
+  int row(std::size_t c) const { return row_[c]; }
+  // The occupied cell at (column(c) + dc, row(c) + dr), or kNone.
+  std::int32_t neighbour(std::size_t c, int dc, int dr) const { return lookup(column_[c] + dc, row_[c] + dr); }
+  std::int32_t lookup(int col, int row) const {
+    if (col < 0 || row < 0) return kNone;
+    if (!dense_.empty()) return col < width_ && row < height_ ? dense_[std::size_t(row) * std::size_t(width_) + std::size_t(col)] : kNone;
+    const std::uint64_t k = key(col, row);
+    const std::size_t mask = table_keys_.size() - 1;
+    for (std::size_t s = slot_of(k);; s = (s + 1) & mask) {
+      if (table_keys_[s] == k) return table_ids_[s];
+      if (table_keys_[s] == kEmptyKey) return kNone;
+    }
+  }
+  // The 8 neighbours of cell c (kNone where empty), in the order of kOffsets; computed for
+  // every cell on first use after a build.
+  static constexpr int kOffsets[8][2] = {{-1, -1}, {0, -1}, {1, -1}, {-1, 0}, {1, 0}, {-1, 1}, {0, 1}, {1, 1}};
+  // With a dense index they are read straight from it; with the hash, from a table.
+  std::array<std::int32_t, 8> neighbours(std::size_t c) const {
+    std::array<std::int32_t, 8> n;
+    if (!dense_.empty()) {
+      for (int d = 0; d < 8; ++d) n[std::size_t(d)] = lookup(column_[c] + kOffsets[d][0], row_[c] + kOffsets[d][1]);
+      return n;
+    }
+    if (!neighbours_ready_) fill_neighbours();
+    std::copy_n(neighbours_.data() + 8 * c, 8, n.begin());
+    return n;
+  }
+
+  // Positions in `members` of the points in cell c.
+  std::span<const std::uint32_t> points_in(std::size_t c) const {
+    return {order_.data() + start_[c], start_[c + 1] - start_[c]};
+  }
+  float zmax(std::size_t c) const { return zmax_[c]; }
+  std::size_t cell_of(std::size_t member_position) const { return cell_of_[member_position]; }
+  // Every cell id, ascending.
+  std::span<const std::uint32_t> occupied_cells() const { return {ids_.data(), cells()}; }
+  float min_z() const { return min_z_; }
+  // Distance between the centres of two cells.
+  float distance(std::size_t a, std::size_t b) const;
+
+ private:
+  static constexpr std::uint64_t kEmptyKey = ~std::uint64_t(0);
+  void fill_neighbours() const;
+  static std::uint64_t key(int col, int row) { return (std::uint64_t(std::uint32_t(col)) << 32) | std::uint32_t(row); }
+  std::size_t slot_of(std::uint64_t k) const { return std::size_t((k * 0x9E3779B97F4A7C15ull) >> shift_); }
+
+  std::uint32_t find_or_add(int col, int row, float z);
+
+  float cell_ = 0, x0_ = 0, y0_ = 0, min_z_ = 0;
+  int shift_ = 63, width_ = 0, height_ = 0;
+  std::vector<std::int32_t> dense_;        // per box cell: its id, or kNone (empty: hash mode)
+  std::vector<std::uint64_t> table_keys_;  // hash table: cell key, or kEmptyKey
+  std::vector<std::int32_t> table_ids_;
+  std::vector<int> column_, row_;          // per cell
+  std::vector<float> zmax_;                // per cell
+  std::vector<std::uint32_t> start_;       // per cell + 1
+  std::vector<std::uint32_t> cell_of_;     // per member position
+  std::vector<std::uint32_t> order_;       // member positions grouped by cell
+  std::vector<std::uint32_t> ids_;         // 0, 1, 2, ...
+  mutable std::vector<std::int32_t> neighbours_;  // 8 per cell
+  mutable bool neighbours_ready_ = false;
+};
+
+}  // namespace pnlidar::refine

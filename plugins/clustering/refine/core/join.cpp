@@ -1,0 +1,85 @@
+// Step 3 of the refinement: pieces of one person become one cluster again.
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "cluster_refiner.h"
+
+namespace pnlidar::refine {
+
+namespace {
+float axis_gap(const float* alo, const float* ahi, const float* blo, const float* bhi, int a) {
+  return std::max(0.0f, std::max(blo[a] - ahi[a], alo[a] - bhi[a]));
+}
+float centre_range(const float* lo, const float* hi) {
+  const float x = 0.5f * (lo[0] + hi[0]), y = 0.5f * (lo[1] + hi[1]);
+  return std::sqrt(x * x + y * y);
+}
+}  // namespace
+
+// Close enough to be pieces of one object: boxes within join_gap horizontally, and within
+// the vertical gap that two missing rings leave at this range (torso over legs); and not a
+// flat patch of floor at the other's feet.
+bool ClusterRefiner::joinable(const Part& a, const Part& b, float& gap) const {
+  // A flat piece at the other's feet is floor the ground filter left, not a piece of it.
+  auto floor_under = [&](const Part& flat, const Part& other) {
+    return flat.hi[2] - flat.lo[2] < config_.residue_height && flat.hi[2] < other.lo[2] + config_.residue_height;
+  };
+  if (floor_under(a, b) || floor_under(b, a)) return false;
+  const float gx = axis_gap(a.lo, a.hi, b.lo, b.hi, 0), gy = axis_gap(a.lo, a.hi, b.lo, b.hi, 1);
+  const float horizontal = std::sqrt(gx * gx + gy * gy);
+  if (horizontal > config_.join_gap) return false;
+  const float vertical = axis_gap(a.lo, a.hi, b.lo, b.hi, 2);
+  const float range = std::min(centre_range(a.lo, a.hi), centre_range(b.lo, b.hi));
+  if (vertical > std::max(config_.join_min_vertical_gap, 2.0f * range * ring_slope_)) return false;
+  gap = horizontal + vertical;
+  return true;
+}
+
+// Greedy, closest pairs first: two groups join when the box of their union still fits a
+// person. Residue parts never join anything.
+void ClusterRefiner::join_parts() {
+  const std::size_t n = parts_.size();
+  group_.resize(n);
+  group_box_ = parts_;
+  for (std::size_t p = 0; p < n; ++p) group_[p] = std::int32_t(p);
+  order_.resize(n);
+  for (std::size_t p = 0; p < n; ++p) order_[p] = std::uint32_t(p);
+  std::sort(order_.begin(), order_.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return parts_[a].lo[0] < parts_[b].lo[0] || (parts_[a].lo[0] == parts_[b].lo[0] && a < b);
+  });
+  pairs_.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Part& a = parts_[order_[i]];
+    if (a.residue) continue;
+    for (std::size_t j = i + 1; j < n && parts_[order_[j]].lo[0] <= a.hi[0] + config_.join_gap; ++j) {
+      const Part& b = parts_[order_[j]];
+      float gap = 0;
+      if (!b.residue && joinable(a, b, gap))
+        pairs_.push_back({gap, std::min(order_[i], order_[j]), std::max(order_[i], order_[j])});
+    }
+  }
+  std::sort(pairs_.begin(), pairs_.end(), [](const JoinPair& x, const JoinPair& y) {
+    return x.gap < y.gap || (x.gap == y.gap && (x.a < y.a || (x.a == y.a && x.b < y.b)));
+  });
+  auto root = [&](std::uint32_t p) {
+    while (group_[p] != std::int32_t(p)) p = std::uint32_t(group_[p]);
+    return p;
+  };
+  for (const JoinPair& pair : pairs_) {
+    const std::uint32_t ra = root(pair.a), rb = root(pair.b);
+    if (ra == rb) continue;
+    Part u = group_box_[ra];
+    for (int a = 0; a < 3; ++a) u.lo[a] = std::min(u.lo[a], group_box_[rb].lo[a]), u.hi[a] = std::max(u.hi[a], group_box_[rb].hi[a]);
+    if (u.hi[0] - u.lo[0] > config_.join_max_width || u.hi[1] - u.lo[1] > config_.join_max_width ||
+        u.hi[2] - u.lo[2] > config_.join_max_height)
+      continue;
+    const std::uint32_t keep = std::min(ra, rb), gone = std::max(ra, rb);
+    group_[gone] = std::int32_t(keep);
+    group_box_[keep] = u;
+    ++stats_.joins;
+  }
+}
+
+}  // namespace pnlidar::refine

@@ -1,0 +1,222 @@
+// Step 1 and 2 of the refinement, on the top-down grid of one cluster: ground residue, the
+// height-map watershed, the body cut, and giving small parts back to their neighbours.
+
+#include <algorithm>
+#include <cmath>
+
+#include "cluster_refiner.h"
+
+namespace pnlidar::refine {
+
+namespace {
+constexpr std::int32_t kUnlabelled = -1;
+constexpr std::int32_t kPending = -3;  // cut off a body column, not yet a part of its own
+}  // namespace
+
+std::int32_t ClusterRefiner::find(std::int32_t c) {
+  while (parent_[std::size_t(c)] != c) {
+    parent_[std::size_t(c)] = parent_[std::size_t(parent_[std::size_t(c)])];
+    c = parent_[std::size_t(c)];
+  }
+  return c;
+}
+
+// Cells with no point at least residue_height above the cluster's lowest point within
+// residue_radius (whole cells): what is left of the floor around a person's feet, or under
+// a car.
+std::size_t ClusterRefiner::mark_residue() {
+  const BevGrid& g = grid_;
+  const float threshold = g.min_z() + config_.residue_height;
+  std::size_t high_points = 0;
+  for (std::uint32_t cell : g.occupied_cells())
+    if (g.zmax(cell) >= threshold) high_points += g.points_in(cell).size();
+  // A cluster that is all low (a mat, a kerb) is an object, not residue of one.
+  if (high_points < config_.min_part_points) return 0;
+  const int reach = int(config_.residue_radius / g.cell());
+  auto high_near = [&](std::uint32_t cell) {
+    if (reach == 1) {
+      for (const std::int32_t n : g.neighbours(cell))
+        if (n != BevGrid::kNone && g.zmax(std::size_t(n)) >= threshold) return true;
+      return g.zmax(cell) >= threshold;
+    }
+    for (int dr = -reach; dr <= reach; ++dr)
+      for (int dc = -reach; dc <= reach; ++dc) {
+        const std::int32_t n = g.neighbour(cell, dc, dr);
+        if (n != BevGrid::kNone && g.zmax(std::size_t(n)) >= threshold) return true;
+      }
+    return false;
+  };
+  std::size_t residue_points = 0;
+  for (std::uint32_t cell : g.occupied_cells()) {
+    if (g.zmax(cell) >= threshold || high_near(cell)) continue;
+    residue_[cell] = 1;
+    residue_points += g.points_in(cell).size();
+  }
+  return residue_points;
+}
+
+// Connected components (8-neighbour) of the unlabelled occupied cells that are residue
+// (residue_cells) or body (!residue_cells); each gets the next label.
+void ClusterRefiner::label_components(bool residue_cells, std::int32_t& next_label) {
+  const BevGrid& g = grid_;
+  for (std::uint32_t seed : g.occupied_cells()) {
+    if (label_[seed] != kUnlabelled || bool(residue_[seed]) != residue_cells) continue;
+    const std::int32_t label = next_label++;
+    label_[seed] = label;
+    stack_.assign(1, seed);
+    while (!stack_.empty()) {
+      const std::uint32_t cell = stack_.back();
+      stack_.pop_back();
+      for (const std::int32_t n : g.neighbours(cell)) {
+        if (n == BevGrid::kNone || label_[std::size_t(n)] != kUnlabelled || bool(residue_[std::size_t(n)]) != residue_cells) continue;
+        label_[std::size_t(n)] = label;
+        stack_.push_back(std::uint32_t(n));
+      }
+    }
+  }
+}
+
+// Persistence watershed of the max-height map over the cells of one component: cells from
+// the highest down join the part of the neighbour nearest to their own height (the surface
+// they continue); where two parts meet, the one with the lower peak is absorbed unless its
+// peak rises at least min_prominence above this saddle. Neighbours across a cliff (a
+// trolley's top beside a person's shoulders) are not joined. Empty cells are bottomless, so
+// parts with a gap between them never meet. Each surviving part gets the next label.
+void ClusterRefiner::watershed_component(std::int32_t component, std::int32_t& next_label) {
+  const BevGrid& g = grid_;
+  sorted_cells_.clear();
+  for (std::uint32_t cell : g.occupied_cells())
+    if (label_[cell] == component) sorted_cells_.push_back(cell);
+  auto higher = [&](std::uint32_t a, std::uint32_t b) { return g.zmax(a) > g.zmax(b) || (g.zmax(a) == g.zmax(b) && a < b); };
+  std::sort(sorted_cells_.begin(), sorted_cells_.end(), higher);
+  auto linked = [&](std::size_t a, std::size_t b) { return std::abs(g.zmax(a) - g.zmax(b)) <= config_.max_step; };
+  for (std::uint32_t cell : sorted_cells_) {
+    std::int32_t best = -1;
+    for (const std::int32_t found : g.neighbours(cell)) {
+      if (found == BevGrid::kNone) continue;
+      const std::size_t n = std::size_t(found);
+      if (parent_[n] < 0 || !linked(n, cell)) continue;
+      if (best < 0 || g.zmax(n) < g.zmax(std::size_t(best)) || (g.zmax(n) == g.zmax(std::size_t(best)) && std::int32_t(n) < best))
+        best = std::int32_t(n);
+    }
+    if (best < 0) {
+      parent_[cell] = std::int32_t(cell);  // a new peak: the root of its part is its peak
+      continue;
+    }
+    parent_[cell] = find(best);
+    for (const std::int32_t n : g.neighbours(cell)) {
+      if (n == BevGrid::kNone || parent_[std::size_t(n)] < 0 || !linked(std::size_t(n), cell)) continue;
+      const std::int32_t a = find(n), b = find(std::int32_t(cell));
+      if (a == b) continue;
+      const bool a_higher = higher(std::uint32_t(a), std::uint32_t(b));
+      const std::int32_t low = a_higher ? b : a, high = a_higher ? a : b;
+      if (g.zmax(std::size_t(low)) - g.zmax(cell) < config_.min_prominence) parent_[std::size_t(low)] = high;
+    }
+  }
+  for (std::uint32_t cell : sorted_cells_) {  // highest first: a root is met before its cells
+    const std::int32_t root = find(std::int32_t(cell));
+    if (std::uint32_t(root) == cell) {
+      label_[cell] = next_label++;
+      peak_of_label_.push_back(cell);
+    } else {
+      label_[cell] = label_[std::size_t(root)];
+    }
+  }
+}
+
+// The footprint width of every label in [first, end), into widths_: the extent along the
+// principal axis of the label's cells (centres weighted by their points), plus one cell.
+// Cells, not points: a few times fewer, and 8 cm is finer than any width compared here.
+void ClusterRefiner::footprint_widths(std::int32_t first, std::int32_t end) {
+  const BevGrid& g = grid_;
+  const std::size_t n = std::size_t(end - first);
+  moments_.assign(n, {});
+  auto slot = [&](std::uint32_t cell) -> std::int64_t {
+    const std::int32_t l = label_[cell];
+    return !residue_[cell] && l >= first && l < end ? l - first : -1;
+  };
+  for (std::uint32_t cell : g.occupied_cells())
+    if (const std::int64_t s = slot(cell); s >= 0)
+      moments_[std::size_t(s)].add(g.column(cell), g.row(cell), double(g.points_in(cell).size()));
+  for (Moments& m : moments_) m.solve_axis();
+  for (std::uint32_t cell : g.occupied_cells())
+    if (const std::int64_t s = slot(cell); s >= 0) moments_[std::size_t(s)].project(g.column(cell), g.row(cell));
+  widths_.resize(n);
+  for (std::size_t s = 0; s < n; ++s) widths_[s] = g.cell() * (moments_[s].extent() + 1.0f);
+}
+
+// A part that is still wider than a person, under a head-like peak, keeps the cells within
+// body_radius of the peak; the rest becomes parts of its own.
+bool ClusterRefiner::cut_to_head(std::span<const std::uint32_t> /*members*/, std::int32_t label,
+                                 std::int32_t& next_label) {
+  const BevGrid& g = grid_;
+  const std::uint32_t peak = peak_of_label_[std::size_t(label - peak_first_label_)];
+  const float peak_z = g.zmax(peak), height = peak_z - g.min_z();
+  if (height < config_.head_min_height || height > config_.head_max_height) return false;
+  double around = 0;
+  std::size_t n = 0;
+  for (std::uint32_t cell : g.occupied_cells()) {
+    if (label_[cell] != label) continue;
+    const float d = g.distance(cell, peak);
+    if (d >= 0.5f * config_.body_radius && d <= config_.body_radius) around += g.zmax(cell), ++n;
+  }
+  if (n == 0 || around / double(n) > double(peak_z - config_.head_drop)) return false;
+  std::size_t cut = 0;
+  for (std::uint32_t cell : g.occupied_cells())
+    if (label_[cell] == label && g.distance(cell, peak) > config_.body_radius) label_[cell] = kPending, ++cut;
+  if (cut == 0) return false;
+  for (std::uint32_t cell : g.occupied_cells())
+    if (label_[cell] == kPending) label_[cell] = kUnlabelled;
+  // The cut cells are unlabelled body cells now: their components are the new parts.
+  label_components(false, next_label);
+  return true;
+}
+
+void ClusterRefiner::cut_wide_parts(const clustering::CloudView& cloud, std::span<const std::uint32_t> members,
+                                    std::int32_t& next_label) {
+  const std::int32_t end = next_label;
+  footprint_widths(peak_first_label_, end);
+  for (std::int32_t label = peak_first_label_; label < end; ++label)
+    if (widths_[std::size_t(label - peak_first_label_)] > config_.split_min_width && cut_to_head(members, label, next_label))
+      ++stats_.body_cuts;
+}
+
+// Parts of fewer than min_part_points points (an arm, a foot, a stray return) join the part
+// they touch most; a small part that touches none stays as it is. One pass over the cells
+// counts every contact of a small part with a large one.
+void ClusterRefiner::absorb_small_parts(std::int32_t first_label, std::int32_t end_label) {
+  const BevGrid& g = grid_;
+  part_size_.assign(std::size_t(end_label - first_label), 0);
+  for (std::uint32_t cell : g.occupied_cells())
+    if (label_[cell] >= first_label) part_size_[std::size_t(label_[cell] - first_label)] += std::uint32_t(g.points_in(cell).size());
+  auto small = [&](std::int32_t l) { return l >= first_label && part_size_[std::size_t(l - first_label)] < config_.min_part_points; };
+  contacts_.clear();  // (small label - first) << 32 | (large label - first), one per touching cell pair
+  for (std::uint32_t cell : g.occupied_cells()) {
+    if (!small(label_[cell])) continue;
+    for (const std::int32_t n : g.neighbours(cell)) {
+      if (n == BevGrid::kNone) continue;
+      const std::int32_t other = label_[std::size_t(n)];
+      if (other >= first_label && !small(other))
+        contacts_.push_back((std::uint64_t(label_[cell] - first_label) << 32) | std::uint64_t(other - first_label));
+    }
+  }
+  if (contacts_.empty()) return;
+  std::sort(contacts_.begin(), contacts_.end());
+  into_.resize(part_size_.size());
+  for (std::size_t l = 0; l < into_.size(); ++l) into_[l] = std::int32_t(l);
+  for (std::size_t k = 0; k < contacts_.size();) {  // per small part: the large part with most contacts
+    const std::uint64_t part = contacts_[k] >> 32;
+    std::uint64_t best = 0, best_count = 0;
+    while (k < contacts_.size() && contacts_[k] >> 32 == part) {
+      const std::uint64_t pair = contacts_[k];
+      std::uint64_t count = 0;
+      while (k < contacts_.size() && contacts_[k] == pair) ++count, ++k;
+      if (count > best_count) best_count = count, best = pair & 0xffffffffu;
+    }
+    into_[part] = std::int32_t(best);
+  }
+  for (std::uint32_t cell : g.occupied_cells())
+    if (label_[cell] >= first_label) label_[cell] = first_label + into_[std::size_t(label_[cell] - first_label)];
+}
+
+}  // namespace pnlidar::refine
