@@ -6,6 +6,7 @@ add_library(pnlidar_ukf_tracker_core STATIC
   core/estimators.cpp
   core/multi_target_tracker.cpp
   core/person_evidence.cpp
+  core/person_identity.cpp
   core/track_birth.cpp)
 add_library(pnlidar::ukf_tracker_core ALIAS pnlidar_ukf_tracker_core)
 target_include_directories(pnlidar_ukf_tracker_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core")
@@ -19,7 +20,8 @@ if(PNLIDAR_BUILD_TESTS)
     tests/filter_test.cpp
     tests/tracker_test.cpp
     tests/tracker_garbage_test.cpp
-    tests/person_evidence_test.cpp)
+    tests/person_evidence_test.cpp
+    tests/person_identity_test.cpp)
   target_link_libraries(ukf_tracker_core_test PRIVATE pnlidar::ukf_tracker_core GTest::gtest_main)
   # The suites (Birth, Gating, Association, ...) are named for what they test; the prefix keeps
   # their ctest names apart from other plugins'.

@@ -15,6 +15,7 @@
 
 #include "multi_target_tracker.h"
 #include "person_evidence.h"
+#include "person_identity.h"
 #include "pnlidar/plugin.h"
 #include "pnlidar/types/clusters.h"
 #include "pnlidar/types/detections.h"
@@ -57,6 +58,14 @@ trk::TrackerConfig config_from(const Params& p) {
   return c;
 }
 
+trk::RelinkRules relink_rules_from(const Params& p) {
+  trk::RelinkRules r;
+  r.max_gap = p.get<double>("person_relink_seconds");
+  r.max_distance = p.get<double>("person_relink_distance");
+  r.max_speed = p.get<double>("person_relink_speed");
+  return r;
+}
+
 trk::PersonRules person_rules_from(const Params& p) {
   trk::PersonRules r;
   r.confirm = p.get<double>("person_confirm");
@@ -77,6 +86,14 @@ TrackHistory history_of(const trk::Track& t) {
   h.points.reserve(t.history.size());
   for (std::size_t i = 0; i < t.history.size(); ++i) h.points.push_back(to_point(t.history[i]));
   return h;
+}
+
+// Where a track was last observed (its last sample with a cluster; its birth sample else).
+trk::LastSeen last_seen_of(const trk::Track& t) {
+  std::size_t k = t.history.size();
+  while (k > 1 && t.history[k - 1].cluster < 0) --k;
+  const TrackPoint p = to_point(t.history[k - 1]);
+  return {p.stamp, p.x, p.y, p.vx, p.vy};
 }
 
 // The rows of R = Rz(yaw) Ry(pitch) Rx(roll) that give world x and y, and the translation.
@@ -158,6 +175,14 @@ class UkfTrackerStage : public Stage {
         .doc("classifier votes (clusters with a probability that updated the track) before it can be a person");
     c.param<double>("person_max_evidence", d.max_evidence).above(0).unit("log-odds")
         .doc("the summed votes are clamped to [-this, this], so that a long history can still be overturned");
+    const trk::RelinkRules r;
+    c.param<double>("person_relink_seconds", r.max_gap).at_least(0).unit("s")
+        .doc("a new person within person_relink_distance of where a person lost this long ago would be keeps that "
+             "person's id on the people output; 0: never");
+    c.param<double>("person_relink_distance", r.max_distance).above(0).unit("m")
+        .doc("how far from the lost person's predicted position a new person may appear and still be that person");
+    c.param<double>("person_relink_speed", r.max_speed).at_least(0).unit("m/s")
+        .doc("the lost person's last velocity is capped at this for the prediction");
     c.param<double>("person_probability_floor", d.probability_floor).above(0).below(0.5)
         .doc("P(human) is clamped to [floor, 1 - floor] before its log-odds are taken: one scan weighs at most "
              "ln((1 - floor) / floor) (4.6 for 0.01)");
@@ -166,6 +191,7 @@ class UkfTrackerStage : public Stage {
   static void validate(const Params& p, std::vector<ParamIssue>& issues) {
     for (const auto& problem : config_from(p).problems()) issues.push_back({problem.field, problem.message});
     for (const auto& problem : person_rules_from(p).problems()) issues.push_back({problem.field, problem.message});
+    for (const auto& problem : relink_rules_from(p).problems()) issues.push_back({problem.field, problem.message});
   }
 
   void open(StageContext& ctx, const Params& p) override {
@@ -180,6 +206,7 @@ class UkfTrackerStage : public Stage {
     } catch (const std::invalid_argument& e) {
       throw ParamError("person_confirm", e.what());
     }
+    identities_ = std::make_unique<trk::PersonIdentities>(relink_rules_from(p));
     min_points_ = std::size_t(p.get<std::int64_t>("min_points"));
     observe_human_ = p.get<std::string>("observe") == "human";
   }
@@ -230,7 +257,7 @@ class UkfTrackerStage : public Stage {
     all.header = people.header = *last_header_;
     for (const trk::Track& t : tracker_->tracks()) {
       all.ended.push_back(history_of(t));
-      if (people_->state(t.id).ever_person) people.ended.push_back(all.ended.back());
+      if (people_->state(t.id).ever_person) end_person(people, all.ended.back(), t);
     }
     flushed_ = all.ended.size();
     flushed_people_ = people.ended.size();
@@ -239,6 +266,7 @@ class UkfTrackerStage : public Stage {
   void reset() override {
     if (tracker_) tracker_->reset();
     if (people_) people_->reset();
+    if (identities_) identities_->reset();
   }
 
   nlohmann::json metrics() const override {
@@ -263,6 +291,7 @@ class UkfTrackerStage : public Stage {
             {"unvoted_observations", unvoted_},
             {"people_confirmed", people_confirmed_},
             {"people_released", people_released_},
+            {"people_relinked", identities_ ? identities_->relinked() : 0},
             {"people_ended_at_end_of_stream", flushed_people_}};
   }
 
@@ -308,17 +337,33 @@ class UkfTrackerStage : public Stage {
     auto& all = f.emplace<TrackList>("tracks");
     auto& people = f.emplace<TrackList>("people");
     all.header = people.header = header;
-    all.tracks.reserve(tracker_->tracks().size());
-    for (const trk::Track& t : tracker_->tracks()) {
-      all.tracks.push_back({t.id, to_point(t.history.back()), t.age, t.misses, t.hits});
-      if (people_->is_person(t.id)) people.tracks.push_back(all.tracks.back());
-    }
+    // The ended first: a person found again this frame may take over a lost one's id.
     all.ended.reserve(ended.size());
     for (const trk::Track& t : ended) {
       all.ended.push_back(history_of(t));
-      if (people_->state(t.id).ever_person) people.ended.push_back(all.ended.back());
+      if (people_->state(t.id).ever_person) end_person(people, all.ended.back(), t);
       people_->forget(t.id);
     }
+    all.tracks.reserve(tracker_->tracks().size());
+    for (const trk::Track& t : tracker_->tracks()) all.tracks.push_back({t.id, to_point(t.history.back()), t.age, t.misses, t.hits});
+    // Identities first, then the output: a person found again this frame supersedes the
+    // coasting track it continues, which must then not appear too.
+    person_ids_.clear();
+    for (const trk::Track& t : tracker_->tracks())
+      person_ids_.push_back(people_->is_person(t.id) && !identities_->superseded(t.id)
+                                ? identities_->identity(t.id, last_seen_of(t), t.misses > 0)
+                                : -1);
+    for (std::size_t k = 0; k < all.tracks.size(); ++k) {
+      if (person_ids_[k] < 0 || identities_->superseded(all.tracks[k].id)) continue;
+      people.tracks.push_back(all.tracks[k]);
+      people.tracks.back().id = person_ids_[k];
+    }
+  }
+
+  // A track that was a person ended: on `people` under its person id, which may pass on.
+  void end_person(TrackList& people, const TrackHistory& history, const trk::Track& t) {
+    people.ended.push_back(history);
+    people.ended.back().id = identities_->lost(t.id, last_seen_of(t));
   }
 
   static std::array<float, 3> centroid_of(const PointCloud& cloud, std::span<const std::uint32_t> members,
@@ -348,6 +393,8 @@ class UkfTrackerStage : public Stage {
 
   std::unique_ptr<trk::MultiTargetTracker> tracker_;
   std::unique_ptr<trk::PersonEvidence> people_;
+  std::unique_ptr<trk::PersonIdentities> identities_;
+  std::vector<std::int64_t> person_ids_;  // per live track this frame; -1: not on the people output
   std::optional<FrameHeader> last_header_;  // of the last frame, for the end-of-stream lists
   std::uint64_t person_votes_ = 0, unvoted_ = 0, people_confirmed_ = 0, people_released_ = 0;
   std::uint64_t flushed_ = 0, flushed_people_ = 0;

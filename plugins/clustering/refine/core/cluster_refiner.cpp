@@ -13,6 +13,7 @@ std::string RefineConfig::problem() const {
   auto positive = [](float v) { return std::isfinite(v) && v > 0; };
   if (!positive(residue_height)) return "residue_height: must be > 0";
   if (!(residue_radius >= 0)) return "residue_radius: must be >= 0";
+  if (!(residue_min_width >= 0)) return "residue_min_width: must be >= 0";
   if (!positive(cell_size)) return "cell_size: must be > 0";
   if (!(azimuth_resolution_deg >= 0 && azimuth_resolution_deg < 90)) return "azimuth_resolution_deg: must be in [0, 90)";
   if (!positive(split_min_width)) return "split_min_width: must be > 0";
@@ -107,7 +108,7 @@ void ClusterRefiner::split_cluster(const clustering::CloudView& cloud, std::span
   }
   label_.assign(grid_.cells(), -1);
   std::int32_t next_label = 0;
-  if (residue > 0) label_components(true, next_label);
+  if (residue > 0) label_components(true, next_label);  // the patches again, now only the wide ones
   const std::int32_t body_label = next_label;
   if (wide) {
     split_body(cloud, members, next_label);

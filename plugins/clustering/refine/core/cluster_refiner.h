@@ -12,6 +12,7 @@
 // clusters by their smallest member). Deterministic: the same input gives the same output.
 
 #include <cstddef>
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -55,6 +56,7 @@ class ClusterRefiner {
 
   void split_cluster(const clustering::CloudView& cloud, std::span<const std::uint32_t> members);
   std::size_t mark_residue();
+  std::size_t keep_wide_residue();
   void label_components(bool residue_cells, std::int32_t& next_label);
   void split_body(const clustering::CloudView& cloud, std::span<const std::uint32_t> members, std::int32_t& next_label);
   void watershed_component(std::int32_t component, std::int32_t& next_label);
@@ -86,6 +88,7 @@ class ClusterRefiner {
   std::vector<std::uint32_t> stack_, sorted_cells_, part_size_;
   std::vector<std::uint64_t> contacts_;
   std::vector<std::int32_t> into_;
+  std::vector<std::array<int, 4>> patch_box_;  // residue patches: min col, min row, max col, max row
   std::vector<std::uint32_t> peak_of_label_;  // watershed: the peak cell of each label
   std::int32_t peak_first_label_ = 0;
   // Second moments of a label's x, y, then its extent along the principal axis.

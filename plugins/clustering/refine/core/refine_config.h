@@ -22,6 +22,9 @@ struct RefineConfig {
   ResidueMode ground_residue = ResidueMode::kDrop;
   float residue_height = 0.08f;
   float residue_radius = 0.0f;
+  // Floor spreads: a patch of such cells narrower than this (a foot in mid-stride, a far
+  // person's lowest ring) stays with the body.
+  float residue_min_width = 0.4f;
 
   // Top-down grid: square cells of cell_size, widened with range so that neighbouring
   // returns of one ring (azimuth_resolution_deg apart) always fall in touching cells.

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "cluster_refiner.h"
 
@@ -46,11 +47,34 @@ std::size_t ClusterRefiner::mark_residue() {
       }
     return false;
   };
+  bool any = false;
+  for (std::uint32_t cell : g.occupied_cells())
+    if (g.zmax(cell) < threshold && !high_near(cell)) residue_[cell] = 1, any = true;
+  return any ? keep_wide_residue() : 0;
+}
+
+// Floor spreads: a patch of low cells narrower than residue_min_width (a foot in mid-stride,
+// the lowest ring of a person far away whose feet the ground filter took) is part of the
+// body, not floor. Returns the points left as residue.
+std::size_t ClusterRefiner::keep_wide_residue() {
+  const BevGrid& g = grid_;
+  label_.assign(g.cells(), -1);
+  std::int32_t patches = 0;
+  label_components(true, patches);
+  patch_box_.assign(std::size_t(patches), {std::numeric_limits<int>::max(), std::numeric_limits<int>::max(), -1, -1});
+  for (std::uint32_t cell : g.occupied_cells()) {
+    if (!residue_[cell]) continue;
+    auto& b = patch_box_[std::size_t(label_[cell])];
+    b[0] = std::min(b[0], g.column(cell)), b[1] = std::min(b[1], g.row(cell));
+    b[2] = std::max(b[2], g.column(cell)), b[3] = std::max(b[3], g.row(cell));
+  }
   std::size_t residue_points = 0;
   for (std::uint32_t cell : g.occupied_cells()) {
-    if (g.zmax(cell) >= threshold || high_near(cell)) continue;
-    residue_[cell] = 1;
-    residue_points += g.points_in(cell).size();
+    if (!residue_[cell]) continue;
+    const auto& b = patch_box_[std::size_t(label_[cell])];
+    const float width = g.cell() * std::hypot(float(b[2] - b[0] + 1), float(b[3] - b[1] + 1));
+    if (width < config_.residue_min_width) residue_[cell] = 0;
+    else residue_points += g.points_in(cell).size();
   }
   return residue_points;
 }
