@@ -13,6 +13,6 @@ endif()
 # clustering.refine next to the adaptive clusterer, on the same simulated scans.
 if(TARGET pnlidar_refine_core AND TARGET pnlidar::simulator_core)
   add_executable(refine_bench refine_bench.cpp)
-  target_link_libraries(refine_bench PRIVATE pnlidar_refine_core pnlidar::simulator_core benchmark::benchmark)
+  target_link_libraries(refine_bench PRIVATE pnlidar::bench_timing pnlidar_refine_core pnlidar::simulator_core benchmark::benchmark)
   target_compile_definitions(refine_bench PRIVATE PNLIDAR_SIM_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/pipelines/scenarios")
 endif()

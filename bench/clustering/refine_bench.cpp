@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_timing.h"
 #include "core/cluster_refiner.h"
 #include "pnlidar/clustering/clusterers.h"
 #include "pnlidar/sim/simulator.hpp"
@@ -29,16 +30,8 @@ struct Scan {
   cl::CloudView view() const { return {xyz.data(), xyz.size() / 3, 3}; }
 };
 
-double thread_cpu_ms() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) * 1e-6;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0 : v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
+using pnlidar::bench::thread_cpu_ms;
+double median(std::vector<double> v) { return pnlidar::bench::percentile(v, 0.5); }
 
 const std::vector<Scan>& scans() {
   static std::vector<Scan> set = [] {

@@ -11,7 +11,7 @@ foreach(_t IN LISTS _pnlidar_ground_plugins ITEMS pnlidar::simulator_core pnlida
 endforeach()
 if(_pnlidar_ground_ok)
   add_executable(ground_bench ground_bench.cpp)
-  target_link_libraries(ground_bench PRIVATE
+  target_link_libraries(ground_bench PRIVATE pnlidar::bench_timing
     pnlidar::framework pnlidar::simulator_core benchmark::benchmark pnlidar_ground_patch_core)
   target_compile_definitions(ground_bench PRIVATE PNLIDAR_SIM_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/pipelines/scenarios")
   add_dependencies(ground_bench ${_pnlidar_ground_plugins})

@@ -19,11 +19,14 @@
 #include <vector>
 
 #include "patch_ground.h"
+#include "bench_timing.h"
 #include "pnlidar/sim/simulator.hpp"
 #include "pnlidar/testing/stage_harness.h"
 #include "pnlidar/types/point_cloud.h"
 
 namespace {
+
+using pnlidar::bench::timed;
 
 using pnlidar::Point;
 using pnlidar::PointCloud;
@@ -53,39 +56,6 @@ const std::vector<std::shared_ptr<PointCloud>>& scans(const std::string& sensor)
   return cache.emplace(sensor, std::move(out)).first->second;
 }
 
-double thread_cpu_ms() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
-}
-
-double percentile(std::vector<double>& v, double q) {
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, std::size_t(q * double(v.size())))];
-}
-
-template <class F>
-void timed(benchmark::State& state, const std::vector<std::shared_ptr<PointCloud>>& clouds, F&& process) {
-  std::vector<double> wall, cpu;
-  wall.reserve(1 << 16);
-  cpu.reserve(1 << 16);
-  std::size_t i = 0;
-  double points = 0;
-  for (auto _ : state) {
-    const std::size_t k = i++ % clouds.size();
-    const double c0 = thread_cpu_ms();
-    const auto t0 = Clock::now();
-    process(k);
-    const auto t1 = Clock::now();
-    cpu.push_back(thread_cpu_ms() - c0);
-    wall.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
-    points += double(clouds[k]->points.size());
-  }
-  state.counters["median_ms"] = percentile(wall, 0.5);
-  state.counters["p95_ms"] = percentile(wall, 0.95);
-  state.counters["cpu_median_ms"] = percentile(cpu, 0.5);
-  state.counters["points"] = points / double(wall.size());
-}
 
 void Core_GroundPatch(benchmark::State& state, const std::string& sensor) {
   const auto& clouds = scans(sensor);

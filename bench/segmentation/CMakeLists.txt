@@ -12,7 +12,7 @@ foreach(_t IN LISTS _pnlidar_seg_plugins ITEMS pnlidar::simulator_core)
 endforeach()
 if(_pnlidar_seg_ok)
   add_executable(segmentation_bench segmentation_bench.cpp)
-  target_link_libraries(segmentation_bench PRIVATE
+  target_link_libraries(segmentation_bench PRIVATE pnlidar::bench_timing
     pnlidar::framework pnlidar::simulator_core benchmark::benchmark
     pnlidar_depth_core pnlidar_run_core pnlidar_ground_angle_core pnlidar_ground_gpf_core pnlidar_ground_z_core)
   target_compile_definitions(segmentation_bench PRIVATE

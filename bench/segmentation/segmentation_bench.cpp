@@ -24,6 +24,7 @@
 #include "angle_ground.h"
 #include "depth_clusterer.h"
 #include "ground_plane_fit.h"
+#include "bench_timing.h"
 #include "pnlidar/sim/simulator.hpp"
 #include "pnlidar/testing/stage_harness.h"
 #include "pnlidar/types/clusters.h"
@@ -31,6 +32,8 @@
 #include "scan_line_run.h"
 
 namespace {
+
+using pnlidar::bench::timed;
 
 using pnlidar::ClusterList;
 using pnlidar::Point;
@@ -81,43 +84,6 @@ const Scans& scans(const std::string& sensor) {
   return cache.emplace(sensor, std::move(s)).first->second;
 }
 
-double thread_cpu_ms() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
-}
-
-double percentile(std::vector<double>& v, double q) {
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, std::size_t(q * double(v.size())))];
-}
-
-// Times `process(i)` for scan i of `clouds`, cycling: wall clock and this thread's CPU time
-// (the same on a quiet core; CPU time is what counts when the machine is shared).
-template <class F>
-void timed(benchmark::State& state, const std::vector<std::shared_ptr<PointCloud>>& clouds, F&& process) {
-  std::vector<double> wall, cpu;
-  wall.reserve(1 << 16);
-  cpu.reserve(1 << 16);
-  double points = 0;
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const std::size_t k = i++ % clouds.size();
-    const double c0 = thread_cpu_ms();
-    const auto t0 = Clock::now();
-    process(k);
-    const auto t1 = Clock::now();
-    const double c1 = thread_cpu_ms();
-    wall.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
-    cpu.push_back(c1 - c0);
-    points += double(clouds[k]->points.size());
-  }
-  state.counters["median_ms"] = percentile(wall, 0.5);
-  state.counters["p95_ms"] = percentile(wall, 0.95);
-  state.counters["cpu_median_ms"] = percentile(cpu, 0.5);
-  state.counters["points"] = points / double(wall.size());
-  state.counters["ns_per_point"] = 1e6 * percentile(cpu, 0.5) / (points / double(wall.size()));
-}
 
 void stage(benchmark::State& state, const std::string& sensor, const char* type, bool on_ground_removed_by = false,
            const char* ground = nullptr) {

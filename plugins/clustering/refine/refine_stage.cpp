@@ -57,7 +57,7 @@ class RefineStage : public Stage {
         .doc("floor returns left in a cluster: removed as ground (drop), their own clusters (split), or left (off)");
     c.param<double>("residue_height", 0.08).above(0).unit("m")
         .doc("a point this close above its cluster's lowest point is floor, unless it has a higher point within residue_radius");
-    c.param<double>("residue_min_width", 0.4).at_least(0).unit("m")
+    c.param<double>("residue_min_width", 0.25).at_least(0).unit("m")
         .doc("a patch of such floor-level cells narrower than this (a foot in mid-stride) stays with the body");
     c.param<double>("residue_radius", 0.0).at_least(0).unit("m")
         .doc("how far a foot keeps the floor around it, in whole grid cells (0: only the floor in the foot's own cell)");

@@ -98,6 +98,7 @@ void ClusterRefiner::split_cluster(const clustering::CloudView& cloud, std::span
   const double azimuth = config_.azimuth_resolution_deg * std::numbers::pi / 180.0;
   grid_.build(cloud, members, std::max(config_.cell_size, float(2.0 * range * azimuth)), box);
   residue_.assign(grid_.cells(), 0);
+  residue_labels_ = 0;
   const std::size_t residue = config_.ground_residue != ResidueMode::kOff ? mark_residue() : 0;
   stats_.residue_points += residue;
   // The box of the body's cells bounds its footprint: most clusters are too small to look further.
@@ -106,9 +107,8 @@ void ClusterRefiner::split_cluster(const clustering::CloudView& cloud, std::span
     emit_body(cloud, members, residue > 0);
     return;
   }
-  label_.assign(grid_.cells(), -1);
-  std::int32_t next_label = 0;
-  if (residue > 0) label_components(true, next_label);  // the patches again, now only the wide ones
+  if (residue == 0) label_.assign(grid_.cells(), -1);  // else it holds the residue patches' labels
+  std::int32_t next_label = residue > 0 ? residue_labels_ : 0;
   const std::int32_t body_label = next_label;
   if (wide) {
     split_body(cloud, members, next_label);

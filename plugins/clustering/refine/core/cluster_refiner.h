@@ -91,6 +91,7 @@ class ClusterRefiner {
   std::vector<std::array<int, 4>> patch_box_;  // residue patches: min col, min row, max col, max row
   std::vector<std::uint32_t> peak_of_label_;  // watershed: the peak cell of each label
   std::int32_t peak_first_label_ = 0;
+  std::int32_t residue_labels_ = 0;  // labels 0 .. residue_labels_ - 1 are residue patches
   // Second moments of a label's x, y, then its extent along the principal axis.
   struct Moments {
     double n = 0, sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;

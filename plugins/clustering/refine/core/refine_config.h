@@ -24,7 +24,7 @@ struct RefineConfig {
   float residue_radius = 0.0f;
   // Floor spreads: a patch of such cells narrower than this (a foot in mid-stride, a far
   // person's lowest ring) stays with the body.
-  float residue_min_width = 0.4f;
+  float residue_min_width = 0.25f;
 
   // Top-down grid: square cells of cell_size, widened with range so that neighbouring
   // returns of one ring (azimuth_resolution_deg apart) always fall in touching cells.

@@ -73,9 +73,10 @@ std::size_t ClusterRefiner::keep_wide_residue() {
     if (!residue_[cell]) continue;
     const auto& b = patch_box_[std::size_t(label_[cell])];
     const float width = g.cell() * std::hypot(float(b[2] - b[0] + 1), float(b[3] - b[1] + 1));
-    if (width < config_.residue_min_width) residue_[cell] = 0;
+    if (width < config_.residue_min_width) residue_[cell] = 0, label_[cell] = -1;
     else residue_points += g.points_in(cell).size();
   }
+  residue_labels_ = patches;  // the wide patches keep their labels; narrow ones' stay unused
   return residue_points;
 }
 
