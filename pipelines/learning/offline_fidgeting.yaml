@@ -8,3 +8,9 @@ description: >
   on the same 50 held-out scans as every online round.
 set:
   - source.idle_motion=fidget
+  # The online-learning pipelines segment without clustering.refine (docs/segmentation.md),
+  # so their offline baseline does too: the refinement inherited from offline_svm.yaml is
+  # switched to a pass-through.
+  - refine.split=false
+  - refine.join=false
+  - refine.ground_residue=off
