@@ -35,7 +35,7 @@ void BevGrid::build(const clustering::CloudView& cloud, std::span<const std::uin
     table_ids_.resize(capacity);
   }
   column_.clear(), row_.clear(), zmax_.clear();
-  start_.assign(1, 0);
+  count_.clear();
   cell_of_.resize(members.size());
   std::uint64_t last_key = kEmptyKey;
   std::uint32_t last_cell = 0;
@@ -48,15 +48,9 @@ void BevGrid::build(const clustering::CloudView& cloud, std::span<const std::uin
       last_cell = find_or_add(col, row, cloud.z(i));
     }
     cell_of_[k] = last_cell;
-    ++start_[last_cell + 1];
+    ++count_[last_cell];
     zmax_[last_cell] = std::max(zmax_[last_cell], cloud.z(i));
   }
-  for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
-  // Counting sort: members in cell order, each cell's members in their given order.
-  order_.resize(members.size());
-  for (std::size_t k = 0; k < members.size(); ++k) order_[start_[cell_of_[k]]++] = std::uint32_t(k);
-  for (std::size_t c = start_.size() - 1; c > 0; --c) start_[c] = start_[c - 1];
-  start_[0] = 0;
   if (ids_.size() < column_.size()) {
     const std::size_t old = ids_.size();
     ids_.resize(column_.size());
@@ -78,7 +72,7 @@ std::uint32_t BevGrid::find_or_add(int col, int row, float z) {
   }
   if (*id == kNone) {
     *id = std::int32_t(column_.size());
-    column_.push_back(col), row_.push_back(row), zmax_.push_back(z), start_.push_back(0);
+    column_.push_back(col), row_.push_back(row), zmax_.push_back(z), count_.push_back(0);
   }
   return std::uint32_t(*id);
 }

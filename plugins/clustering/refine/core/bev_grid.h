@@ -1,7 +1,7 @@
 #pragma once
 
 // A sparse top-down grid over the points of one cluster: square cells, only the occupied
-// ones stored, points bucketed per cell by a counting sort. Cells are found by a dense
+// ones stored, with each cell's point count and highest point. Cells are found by a dense
 // index over the cluster's box when that box is small, and by an open-addressing hash
 // otherwise, so a cluster spread over a whole hall (a ring of floor with people on it)
 // costs what its points cost, at full resolution. Both give the same cells and ids. Buffers
@@ -61,10 +61,8 @@ class BevGrid {
     return n;
   }
 
-  // Positions in `members` of the points in cell c.
-  std::span<const std::uint32_t> points_in(std::size_t c) const {
-    return {order_.data() + start_[c], start_[c + 1] - start_[c]};
-  }
+  // How many of the members fall in cell c.
+  std::uint32_t count(std::size_t c) const { return count_[c]; }
   float zmax(std::size_t c) const { return zmax_[c]; }
   std::size_t cell_of(std::size_t member_position) const { return cell_of_[member_position]; }
   // Every cell id, ascending.
@@ -88,9 +86,8 @@ class BevGrid {
   std::vector<std::int32_t> table_ids_;
   std::vector<int> column_, row_;          // per cell
   std::vector<float> zmax_;                // per cell
-  std::vector<std::uint32_t> start_;       // per cell + 1
+  std::vector<std::uint32_t> count_;       // per cell
   std::vector<std::uint32_t> cell_of_;     // per member position
-  std::vector<std::uint32_t> order_;       // member positions grouped by cell
   std::vector<std::uint32_t> ids_;         // 0, 1, 2, ...
   mutable std::vector<std::int32_t> neighbours_;  // 8 per cell
   mutable bool neighbours_ready_ = false;

@@ -55,12 +55,15 @@ void ClusterRefiner::refine(const clustering::CloudView& cloud, std::span<const 
                               " indices");
     const auto given = indices.subspan(offsets[k], offsets[k + 1] - offsets[k]);
     std::span<const std::uint32_t> members = given;
+    Extent extent;
     bool all_finite = true;
     for (std::uint32_t i : given) {
       if (i >= cloud.size)
         throw std::out_of_range("cluster " + std::to_string(k) + " holds point " + std::to_string(i) + " of a cloud of " +
                                 std::to_string(cloud.size) + " points");
-      all_finite = all_finite && std::isfinite(cloud.x(i)) && std::isfinite(cloud.y(i)) && std::isfinite(cloud.z(i));
+      const bool finite = std::isfinite(cloud.x(i)) && std::isfinite(cloud.y(i)) && std::isfinite(cloud.z(i));
+      all_finite = all_finite && finite;
+      if (finite) extent.add(cloud.x(i), cloud.y(i), cloud.z(i));
     }
     if (!all_finite) {
       finite_.clear();
@@ -71,7 +74,7 @@ void ClusterRefiner::refine(const clustering::CloudView& cloud, std::span<const 
     }
     if (members.empty()) continue;
     const std::size_t before = parts_.size();
-    split_cluster(cloud, members);
+    split_cluster(cloud, members, extent);
     std::size_t objects = 0;
     for (std::size_t p = before; p < parts_.size(); ++p) objects += parts_[p].residue ? 0 : 1;
     if (objects > 1) ++stats_.split_clusters;
@@ -81,20 +84,15 @@ void ClusterRefiner::refine(const clustering::CloudView& cloud, std::span<const 
   stats_.clusters_out = out.size();
 }
 
-void ClusterRefiner::split_cluster(const clustering::CloudView& cloud, std::span<const std::uint32_t> members) {
-  double cx = 0, cy = 0;
-  Box box{{cloud.x(members[0]), cloud.y(members[0]), cloud.z(members[0])}, {cloud.x(members[0]), cloud.y(members[0]), cloud.z(members[0])}};
-  for (std::uint32_t i : members) {
-    const float xyz[3] = {cloud.x(i), cloud.y(i), cloud.z(i)};
-    cx += xyz[0], cy += xyz[1];
-    for (int a = 0; a < 3; ++a) box.lo[a] = std::min(box.lo[a], xyz[a]), box.hi[a] = std::max(box.hi[a], xyz[a]);
-  }
+void ClusterRefiner::split_cluster(const clustering::CloudView& cloud, std::span<const std::uint32_t> members,
+                                   const Extent& extent) {
+  const Box& box = extent.box;
   // Flat (a ring of floor, a mat): no residue above a body, no peak above a saddle.
   if (box.hi[2] - box.lo[2] < std::max(config_.residue_height, config_.min_prominence)) {
     emit_whole(cloud, members);
     return;
   }
-  const double range = std::hypot(cx, cy) / double(members.size());
+  const double range = std::hypot(extent.sx, extent.sy) / double(members.size());
   const double azimuth = config_.azimuth_resolution_deg * std::numbers::pi / 180.0;
   grid_.build(cloud, members, std::max(config_.cell_size, float(2.0 * range * azimuth)), box);
   residue_.assign(grid_.cells(), 0);

@@ -54,7 +54,17 @@ class ClusterRefiner {
     bool residue = false;              // ground residue: never joined
   };
 
-  void split_cluster(const clustering::CloudView& cloud, std::span<const std::uint32_t> members);
+  // The box and the sum of x, y of a cluster's finite points, gathered while checking them.
+  struct Extent {
+    Box box{{1e30f, 1e30f, 1e30f}, {-1e30f, -1e30f, -1e30f}};
+    double sx = 0, sy = 0;
+    void add(float x, float y, float z) {
+      const float p[3] = {x, y, z};
+      for (int a = 0; a < 3; ++a) box.lo[a] = p[a] < box.lo[a] ? p[a] : box.lo[a], box.hi[a] = p[a] > box.hi[a] ? p[a] : box.hi[a];
+      sx += x, sy += y;
+    }
+  };
+  void split_cluster(const clustering::CloudView& cloud, std::span<const std::uint32_t> members, const Extent& extent);
   std::size_t mark_residue();
   std::size_t keep_wide_residue();
   void label_components(bool residue_cells, std::int32_t& next_label);

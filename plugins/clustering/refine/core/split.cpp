@@ -30,7 +30,7 @@ std::size_t ClusterRefiner::mark_residue() {
   const float threshold = g.min_z() + config_.residue_height;
   std::size_t high_points = 0;
   for (std::uint32_t cell : g.occupied_cells())
-    if (g.zmax(cell) >= threshold) high_points += g.points_in(cell).size();
+    if (g.zmax(cell) >= threshold) high_points += g.count(cell);
   // A cluster that is all low (a mat, a kerb) is an object, not residue of one.
   if (high_points < config_.min_part_points) return 0;
   const int reach = int(config_.residue_radius / g.cell());
@@ -74,7 +74,7 @@ std::size_t ClusterRefiner::keep_wide_residue() {
     const auto& b = patch_box_[std::size_t(label_[cell])];
     const float width = g.cell() * std::hypot(float(b[2] - b[0] + 1), float(b[3] - b[1] + 1));
     if (width < config_.residue_min_width) residue_[cell] = 0, label_[cell] = -1;
-    else residue_points += g.points_in(cell).size();
+    else residue_points += g.count(cell);
   }
   residue_labels_ = patches;  // the wide patches keep their labels; narrow ones' stay unused
   return residue_points;
@@ -162,7 +162,7 @@ void ClusterRefiner::footprint_widths(std::int32_t first, std::int32_t end) {
   };
   for (std::uint32_t cell : g.occupied_cells())
     if (const std::int64_t s = slot(cell); s >= 0)
-      moments_[std::size_t(s)].add(g.column(cell), g.row(cell), double(g.points_in(cell).size()));
+      moments_[std::size_t(s)].add(g.column(cell), g.row(cell), double(g.count(cell)));
   for (Moments& m : moments_) m.solve_axis();
   for (std::uint32_t cell : g.occupied_cells())
     if (const std::int64_t s = slot(cell); s >= 0) moments_[std::size_t(s)].project(g.column(cell), g.row(cell));
@@ -213,7 +213,7 @@ void ClusterRefiner::absorb_small_parts(std::int32_t first_label, std::int32_t e
   const BevGrid& g = grid_;
   part_size_.assign(std::size_t(end_label - first_label), 0);
   for (std::uint32_t cell : g.occupied_cells())
-    if (label_[cell] >= first_label) part_size_[std::size_t(label_[cell] - first_label)] += std::uint32_t(g.points_in(cell).size());
+    if (label_[cell] >= first_label) part_size_[std::size_t(label_[cell] - first_label)] += std::uint32_t(g.count(cell));
   auto small = [&](std::int32_t l) { return l >= first_label && part_size_[std::size_t(l - first_label)] < config_.min_part_points; };
   contacts_.clear();  // (small label - first) << 32 | (large label - first), one per touching cell pair
   for (std::uint32_t cell : g.occupied_cells()) {
