@@ -6,6 +6,7 @@
 #include <string>
 
 #include "ground_rates.h"
+#include "pnlidar/testing/cloud_checks.h"
 #include "pnlidar/testing/stage_harness.h"
 #include "pnlidar/types/point_cloud.h"
 
@@ -58,11 +59,7 @@ TEST(GroundAngleStage, ChainedAfterAnotherFilterStillMapsToTheOriginalScan) {
   ground.run();
   auto out = ground.output<PointCloud>("cloud");
   ASSERT_LT(out->points.size(), mid->points.size());
-  for (std::size_t i = 0; i < out->points.size(); ++i) {
-    const std::uint32_t original = out->original_index(i);
-    ASSERT_LT(original, in->points.size());
-    ASSERT_EQ(std::memcmp(&out->points[i], &in->points[original], sizeof(Point)), 0) << i;
-  }
+  EXPECT_TRUE(testing::expect_maps_to_original(*out, *in));
 }
 
 TEST(GroundAngleStage, ACloudWithoutRingsIsAClearErrorAndAnEmptyOneIsFine) {

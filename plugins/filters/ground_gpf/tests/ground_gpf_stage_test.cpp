@@ -5,6 +5,7 @@
 #include <string>
 
 #include "ground_rates.h"
+#include "pnlidar/testing/cloud_checks.h"
 #include "pnlidar/testing/stage_harness.h"
 #include "pnlidar/types/point_cloud.h"
 
@@ -52,12 +53,8 @@ TEST(GroundGpfStage, ChainedAfterAnotherFilterStillMapsToTheOriginalScan) {
   auto out = gpf.output<PointCloud>("cloud");
   ASSERT_GT(out->points.size(), 10u);
   ASSERT_LT(out->points.size(), 30u);  // the pole below 0.5 m
-  for (std::size_t i = 0; i < out->points.size(); ++i) {
-    const std::uint32_t original = out->original_index(i);
-    ASSERT_LT(original, in->points.size());
-    EXPECT_EQ(std::memcmp(&out->points[i], &in->points[original], sizeof(Point)), 0) << i;
-    EXPECT_LE(out->points[i].z, 0.5f);
-  }
+  EXPECT_TRUE(testing::expect_maps_to_original(*out, *in));
+  for (const Point& p : out->points) EXPECT_LE(p.z, 0.5f);
 }
 
 TEST(GroundGpfStage, EmptyAndRinglessCloudsAreFine) {

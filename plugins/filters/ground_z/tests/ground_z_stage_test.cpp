@@ -4,6 +4,7 @@
 #include <string>
 
 #include "ground_rates.h"
+#include "pnlidar/testing/cloud_checks.h"
 #include "pnlidar/testing/stage_harness.h"
 #include "pnlidar/types/point_cloud.h"
 
@@ -56,12 +57,7 @@ TEST(GroundZStage, ChainedFiltersStillMapToTheOriginalScan) {
   auto out = second.output<PointCloud>("cloud");
   ASSERT_LT(out->points.size(), mid->points.size());
   ASSERT_LT(mid->points.size(), in->points.size());
-  for (std::size_t i = 0; i < out->points.size(); ++i) {
-    const std::uint32_t original = out->original_index(i);
-    ASSERT_LT(original, in->points.size());
-    EXPECT_EQ(out->points[i].intensity, in->points[original].intensity) << i;  // intensity = index here
-    EXPECT_EQ(std::memcmp(&out->points[i], &in->points[original], sizeof(Point)), 0) << i;
-  }
+  EXPECT_TRUE(testing::expect_maps_to_original(*out, *in));
   EXPECT_EQ(out->original_index(0), 5u);
 }
 
