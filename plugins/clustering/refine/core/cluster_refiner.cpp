@@ -109,7 +109,7 @@ void ClusterRefiner::split_cluster(const clustering::CloudView& cloud, std::span
   std::int32_t next_label = residue > 0 ? residue_labels_ : 0;
   const std::int32_t body_label = next_label;
   if (wide) {
-    split_body(cloud, members, next_label);
+    split_body(next_label);
   } else {
     for (std::uint32_t cell : grid_.occupied_cells())
       if (!residue_[cell]) label_[cell] = body_label;
@@ -120,8 +120,7 @@ void ClusterRefiner::split_cluster(const clustering::CloudView& cloud, std::span
 
 // The body (all but the residue) in its 8-connected components; components wider than a
 // person go through the watershed, and its parts still that wide through the body cut.
-void ClusterRefiner::split_body(const clustering::CloudView& cloud, std::span<const std::uint32_t> members,
-                                std::int32_t& next_label) {
+void ClusterRefiner::split_body(std::int32_t& next_label) {
   const std::int32_t body_label = next_label;
   label_components(false, next_label);
   const std::int32_t components_end = next_label;
@@ -132,7 +131,7 @@ void ClusterRefiner::split_body(const clustering::CloudView& cloud, std::span<co
   peak_first_label_ = next_label;
   for (std::int32_t c = body_label; c < components_end; ++c)
     if (component_widths_[std::size_t(c - body_label)] > config_.split_min_width) watershed_component(c, next_label);
-  cut_wide_parts(cloud, members, next_label);
+  cut_wide_parts(next_label);
   absorb_small_parts(body_label, next_label);
 }
 

@@ -68,11 +68,10 @@ class ClusterRefiner {
   std::size_t mark_residue();
   std::size_t keep_wide_residue();
   void label_components(bool residue_cells, std::int32_t& next_label);
-  void split_body(const clustering::CloudView& cloud, std::span<const std::uint32_t> members, std::int32_t& next_label);
+  void split_body(std::int32_t& next_label);
   void watershed_component(std::int32_t component, std::int32_t& next_label);
-  void cut_wide_parts(const clustering::CloudView& cloud, std::span<const std::uint32_t> members,
-                      std::int32_t& next_label);
-  bool cut_to_head(std::span<const std::uint32_t> members, std::int32_t label, std::int32_t& next_label);
+  void cut_wide_parts(std::int32_t& next_label);
+  bool cut_to_head(std::int32_t label, std::int32_t& next_label);
   void absorb_small_parts(std::int32_t first_label, std::int32_t end_label);
   void emit_parts(const clustering::CloudView& cloud, std::span<const std::uint32_t> members,
                   std::int32_t body_label, std::int32_t end_label);
@@ -121,7 +120,7 @@ class ClusterRefiner {
   std::vector<Part> parts_;
   std::vector<std::int32_t> group_;         // join: union-find over parts
   std::vector<Part> group_box_;             // join: the box of each group, at its root
-  std::vector<std::uint32_t> order_, out_points_;
+  std::vector<std::uint32_t> order_;
   clustering::Clusters staged_;
   struct JoinPair {
     float gap;

@@ -11,7 +11,6 @@ namespace pnlidar::refine {
 
 namespace {
 constexpr std::int32_t kUnlabelled = -1;
-constexpr std::int32_t kPending = -3;  // cut off a body column, not yet a part of its own
 }  // namespace
 
 std::int32_t ClusterRefiner::find(std::int32_t c) {
@@ -172,8 +171,7 @@ void ClusterRefiner::footprint_widths(std::int32_t first, std::int32_t end) {
 
 // A part that is still wider than a person, under a head-like peak, keeps the cells within
 // body_radius of the peak; the rest becomes parts of its own.
-bool ClusterRefiner::cut_to_head(std::span<const std::uint32_t> /*members*/, std::int32_t label,
-                                 std::int32_t& next_label) {
+bool ClusterRefiner::cut_to_head(std::int32_t label, std::int32_t& next_label) {
   const BevGrid& g = grid_;
   const std::uint32_t peak = peak_of_label_[std::size_t(label - peak_first_label_)];
   const float peak_z = g.zmax(peak), height = peak_z - g.min_z();
@@ -188,21 +186,17 @@ bool ClusterRefiner::cut_to_head(std::span<const std::uint32_t> /*members*/, std
   if (n == 0 || around / double(n) > double(peak_z - config_.head_drop)) return false;
   std::size_t cut = 0;
   for (std::uint32_t cell : g.occupied_cells())
-    if (label_[cell] == label && g.distance(cell, peak) > config_.body_radius) label_[cell] = kPending, ++cut;
-  if (cut == 0) return false;
-  for (std::uint32_t cell : g.occupied_cells())
-    if (label_[cell] == kPending) label_[cell] = kUnlabelled;
+    if (label_[cell] == label && g.distance(cell, peak) > config_.body_radius) label_[cell] = kUnlabelled, ++cut;
   // The cut cells are unlabelled body cells now: their components are the new parts.
-  label_components(false, next_label);
-  return true;
+  if (cut > 0) label_components(false, next_label);
+  return cut > 0;
 }
 
-void ClusterRefiner::cut_wide_parts(const clustering::CloudView& cloud, std::span<const std::uint32_t> members,
-                                    std::int32_t& next_label) {
+void ClusterRefiner::cut_wide_parts(std::int32_t& next_label) {
   const std::int32_t end = next_label;
   footprint_widths(peak_first_label_, end);
   for (std::int32_t label = peak_first_label_; label < end; ++label)
-    if (widths_[std::size_t(label - peak_first_label_)] > config_.split_min_width && cut_to_head(members, label, next_label))
+    if (widths_[std::size_t(label - peak_first_label_)] > config_.split_min_width && cut_to_head(label, next_label))
       ++stats_.body_cuts;
 }
 
