@@ -11,9 +11,10 @@ foreach(_t IN LISTS _pnlidar_ground_plugins ITEMS pnlidar::simulator_core pnlida
 endforeach()
 if(_pnlidar_ground_ok)
   add_executable(ground_bench ground_bench.cpp)
-  target_link_libraries(ground_bench PRIVATE pnlidar::bench_timing
+  target_link_libraries(ground_bench PRIVATE pnlidar::bench_timing pnlidar::simulator_testing
     pnlidar::framework pnlidar::simulator_core benchmark::benchmark pnlidar_ground_patch_core)
-  target_compile_definitions(ground_bench PRIVATE PNLIDAR_SIM_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/pipelines/scenarios")
+  target_compile_definitions(ground_bench PRIVATE PNLIDAR_SIM_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/pipelines/scenarios"
+    PNLIDAR_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/pipelines/scenarios")
   add_dependencies(ground_bench ${_pnlidar_ground_plugins})
 
   add_executable(ground_quality ground_quality.cpp)

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "patch_ground.h"
+#include "atrium_scans.h"
 #include "bench_timing.h"
 #include "pnlidar/sim/simulator.hpp"
 #include "pnlidar/testing/stage_harness.h"
@@ -33,28 +34,7 @@ using pnlidar::PointCloud;
 using pnlidar::testing::StageHarness;
 using Clock = std::chrono::steady_clock;
 
-const std::vector<std::shared_ptr<PointCloud>>& scans(const std::string& sensor) {
-  static std::map<std::string, std::vector<std::shared_ptr<PointCloud>>> cache;
-  auto it = cache.find(sensor);
-  if (it != cache.end()) return it->second;
-  pnlidar::sim::Scenario scenario =
-      pnlidar::sim::load_scenario(std::string(PNLIDAR_SIM_SCENARIO_DIR) + "/atrium_stationary.yaml");
-  scenario.sensor = pnlidar::sim::sensor_by_name(sensor);
-  pnlidar::sim::Simulator simulator(std::move(scenario), 1);
-  const std::size_t count = sensor == "vlp16" ? 25 : 10, step = sensor == "vlp16" ? 100 : 250;
-  std::vector<std::shared_ptr<PointCloud>> out;
-  pnlidar::sim::Frame frame;
-  for (std::size_t k = 0; k < count; ++k) {
-    simulator.render(k * step, frame);
-    auto cloud = std::make_shared<PointCloud>();
-    cloud->header.sequence = frame.sequence;
-    cloud->header.sensor = sensor;
-    cloud->points.resize(frame.points.size());
-    std::memcpy(cloud->points.data(), frame.points.data(), frame.points.size() * sizeof(Point));
-    out.push_back(std::move(cloud));
-  }
-  return cache.emplace(sensor, std::move(out)).first->second;
-}
+const std::vector<std::shared_ptr<PointCloud>>& scans(const std::string& sensor) { return pnlidar::bench::atrium_scans(sensor); }
 
 
 void Core_GroundPatch(benchmark::State& state, const std::string& sensor) {

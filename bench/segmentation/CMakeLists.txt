@@ -12,11 +12,12 @@ foreach(_t IN LISTS _pnlidar_seg_plugins ITEMS pnlidar::simulator_core)
 endforeach()
 if(_pnlidar_seg_ok)
   add_executable(segmentation_bench segmentation_bench.cpp)
-  target_link_libraries(segmentation_bench PRIVATE pnlidar::bench_timing
+  target_link_libraries(segmentation_bench PRIVATE pnlidar::bench_timing pnlidar::simulator_testing
     pnlidar::framework pnlidar::simulator_core benchmark::benchmark
     pnlidar_depth_core pnlidar_run_core pnlidar_ground_angle_core pnlidar_ground_gpf_core pnlidar_ground_z_core)
   target_compile_definitions(segmentation_bench PRIVATE
-    PNLIDAR_SIM_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/pipelines/scenarios")
+    PNLIDAR_SIM_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/pipelines/scenarios"
+    PNLIDAR_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/pipelines/scenarios")
   add_dependencies(segmentation_bench ${_pnlidar_seg_plugins})
 else()
   message(STATUS "pnlidar: segmentation_bench needs the ground, clustering and simulator plugins; not built")

@@ -24,6 +24,7 @@
 #include "angle_ground.h"
 #include "depth_clusterer.h"
 #include "ground_plane_fit.h"
+#include "atrium_scans.h"
 #include "bench_timing.h"
 #include "pnlidar/sim/simulator.hpp"
 #include "pnlidar/testing/stage_harness.h"
@@ -45,41 +46,23 @@ struct Scans {
   std::vector<std::shared_ptr<PointCloud>> raw, after_angle, after_gpf;
 };
 
-std::shared_ptr<PointCloud> to_cloud(const pnlidar::sim::Frame& f, const std::string& sensor) {
-  auto cloud = std::make_shared<PointCloud>();
-  cloud->header.sequence = f.sequence;
-  cloud->header.stamp = f.stamp;
-  cloud->header.sensor = sensor;
-  cloud->has_time = true;
-  cloud->points.resize(f.points.size());
-  std::memcpy(cloud->points.data(), f.points.data(), f.points.size() * sizeof(Point));
-  return cloud;
-}
-
 std::shared_ptr<const PointCloud> through(StageHarness& h, const std::shared_ptr<const PointCloud>& in) {
   h.push("cloud", in);
   h.run();
   return h.output<PointCloud>("cloud");
 }
 
-// VLP-16: frames 0, 100, ..., 2400 of atrium_stationary. HDL-64E: 10 frames 250 apart.
+// The raw scans (bench/common/atrium_scans.h), and each after the two ground stages.
 const Scans& scans(const std::string& sensor) {
   static std::map<std::string, Scans> cache;
   auto it = cache.find(sensor);
   if (it != cache.end()) return it->second;
-  pnlidar::sim::Scenario scenario =
-      pnlidar::sim::load_scenario(std::string(PNLIDAR_SIM_SCENARIO_DIR) + "/atrium_stationary.yaml");
-  scenario.sensor = pnlidar::sim::sensor_by_name(sensor);
-  pnlidar::sim::Simulator simulator(std::move(scenario), 1);
-  const std::size_t count = sensor == "vlp16" ? 25 : 10, step = sensor == "vlp16" ? 100 : 250;
   Scans s;
-  pnlidar::sim::Frame frame;
   StageHarness angle("type: filters.ground_angle"), gpf("type: filters.ground_gpf");
-  for (std::size_t k = 0; k < count; ++k) {
-    simulator.render(k * step, frame);
-    s.raw.push_back(to_cloud(frame, sensor));
-    s.after_angle.push_back(std::make_shared<PointCloud>(*through(angle, s.raw.back())));
-    s.after_gpf.push_back(std::make_shared<PointCloud>(*through(gpf, s.raw.back())));
+  for (const auto& raw : pnlidar::bench::atrium_scans(sensor)) {
+    s.raw.push_back(raw);
+    s.after_angle.push_back(std::make_shared<PointCloud>(*through(angle, raw)));
+    s.after_gpf.push_back(std::make_shared<PointCloud>(*through(gpf, raw)));
   }
   return cache.emplace(sensor, std::move(s)).first->second;
 }
