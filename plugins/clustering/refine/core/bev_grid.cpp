@@ -7,36 +7,87 @@
 
 namespace pnlidar::refine {
 
-void BevGrid::fill_neighbours() const {
-  neighbours_.resize(8 * cells());
-  for (std::size_t c = 0; c < cells(); ++c)
-    for (int d = 0; d < 8; ++d) neighbours_[8 * c + std::size_t(d)] = neighbour(c, kOffsets[d][0], kOffsets[d][1]);
-  neighbours_ready_ = true;
+void BevGrid::fill_adjacency() const {
+  adjacent_begin_.resize(cells() + 1);
+  adjacent_.resize(8 * cells());
+  std::uint32_t end = 0;
+  for (std::size_t c = 0; c < cells(); ++c) {
+    adjacent_begin_[c] = end;
+    if (dense_mode_) {  // the frame of empty cells makes every neighbour readable
+      const std::int32_t* centre = dense_.data() + dense_position(column_[c], row_[c]);
+      const std::ptrdiff_t w = stride_;
+      const std::int32_t around[8] = {centre[-w - 1], centre[-w], centre[-w + 1], centre[-1],
+                                      centre[1],      centre[w - 1], centre[w], centre[w + 1]};
+      for (const std::int32_t n : around) {
+        adjacent_[end] = std::uint32_t(n);
+        end += n != kNone;  // written always, kept only when occupied: no branch to mispredict
+      }
+    } else {
+      for (const auto& d : kOffsets)
+        if (const std::int32_t n = neighbour(c, d[0], d[1]); n != kNone) adjacent_[end++] = std::uint32_t(n);
+    }
+  }
+  adjacent_begin_[cells()] = end;
+  adjacency_ready_ = true;
 }
 
 void BevGrid::build(const clustering::CloudView& cloud, std::span<const std::uint32_t> members, float cell, const Box& box) {
   cell_ = cell;
-  neighbours_ready_ = false;
+  adjacency_ready_ = false;
   x0_ = box.lo[0], y0_ = box.lo[1], min_z_ = box.lo[2];
-  const float x1 = box.hi[0], y1 = box.hi[1];
   const float inverse = 1.0f / cell_;
-  // A dense index when the box needs at most a few cells per point, else a hash table at
-  // most half full (probes stay short).
-  const double box_cells = members.empty() ? 0 : (double((x1 - x0_) * inverse) + 1) * (double((y1 - y0_) * inverse) + 1);
-  if (box_cells <= 4.0 * double(members.size()) + 64) {
-    width_ = members.empty() ? 0 : int((x1 - x0_) * inverse) + 1;
-    height_ = members.empty() ? 0 : int((y1 - y0_) * inverse) + 1;
-    dense_.assign(std::size_t(width_) * std::size_t(height_), kNone);
-  } else {
-    dense_.clear();
+  clear_dense();
+  column_.clear(), row_.clear(), zmax_.clear(), count_.clear();
+  cell_of_.resize(members.size());
+  if (members.empty()) return;
+  const double framed_cells = (double((box.hi[0] - x0_) * inverse) + 3) * (double((box.hi[1] - y0_) * inverse) + 3);
+  dense_mode_ = framed_cells <= double(kMaxDenseCells);
+  if (dense_mode_) {
+    columns_ = int((box.hi[0] - x0_) * inverse) + 1;
+    rows_ = int((box.hi[1] - y0_) * inverse) + 1;
+    stride_ = columns_ + 2;
+    const std::size_t needed = std::size_t(stride_) * std::size_t(rows_ + 2);
+    if (dense_.size() < needed) dense_.resize(needed, kNone);  // the rest is kNone already
+    bin_dense(cloud, members, inverse);
+  } else {  // a hash table at most half full: probes stay short
     const std::size_t capacity = std::bit_ceil(std::max<std::size_t>(16, 2 * members.size()));
     shift_ = 64 - std::countr_zero(capacity);
     table_keys_.assign(capacity, kEmptyKey);
     table_ids_.resize(capacity);
+    bin_hashed(cloud, members, inverse);
   }
-  column_.clear(), row_.clear(), zmax_.clear();
-  count_.clear();
-  cell_of_.resize(members.size());
+  if (ids_.size() < column_.size()) {
+    const std::size_t old = ids_.size();
+    ids_.resize(column_.size());
+    for (std::size_t c = old; c < ids_.size(); ++c) ids_[c] = std::uint32_t(c);
+  }
+}
+
+// One read of the index per point, and a branch only where a point opens a new cell. Locals,
+// not members, in the loop: the stores could otherwise alias them and force a reload per point.
+void BevGrid::bin_dense(const clustering::CloudView& cloud, std::span<const std::uint32_t> members, float inverse) {
+  const std::size_t n = members.size();
+  column_.reserve(n), row_.reserve(n), zmax_.reserve(n), count_.reserve(n);
+  const float* data = cloud.data;
+  const std::size_t stride = cloud.stride;
+  const float ox = x0_, oy = y0_;
+  std::int32_t* index = dense_.data();
+  std::uint32_t* cell_of = cell_of_.data();
+  for (std::size_t k = 0; k < n; ++k) {
+    const float* p = data + std::size_t(members[k]) * stride;
+    const int col = int((p[0] - ox) * inverse), row = int((p[1] - oy) * inverse);
+    std::int32_t& id = index[dense_position(col, row)];
+    if (id == kNone) {
+      id = std::int32_t(column_.size());
+      column_.push_back(col), row_.push_back(row), zmax_.push_back(p[2]), count_.push_back(0);
+    }
+    cell_of[k] = std::uint32_t(id);
+    ++count_.data()[id];  // reserved above: the data pointers do not move
+    zmax_.data()[id] = std::max(zmax_.data()[id], p[2]);
+  }
+}
+
+void BevGrid::bin_hashed(const clustering::CloudView& cloud, std::span<const std::uint32_t> members, float inverse) {
   std::uint64_t last_key = kEmptyKey;
   std::uint32_t last_cell = 0;
   for (std::size_t k = 0; k < members.size(); ++k) {
@@ -51,30 +102,28 @@ void BevGrid::build(const clustering::CloudView& cloud, std::span<const std::uin
     ++count_[last_cell];
     zmax_[last_cell] = std::max(zmax_[last_cell], cloud.z(i));
   }
-  if (ids_.size() < column_.size()) {
-    const std::size_t old = ids_.size();
-    ids_.resize(column_.size());
-    for (std::size_t c = old; c < ids_.size(); ++c) ids_[c] = std::uint32_t(c);
-  }
+}
+
+// The dense index holds kNone everywhere between builds: only the cells of the last build are
+// reset, which costs its cells, not its box.
+void BevGrid::clear_dense() {
+  if (dense_mode_)
+    for (std::size_t c = 0; c < column_.size(); ++c) dense_[dense_position(column_[c], row_[c])] = kNone;
+  dense_mode_ = false;
 }
 
 std::uint32_t BevGrid::find_or_add(int col, int row, float z) {
-  std::int32_t* id = nullptr;
-  if (!dense_.empty()) {
-    id = &dense_[std::size_t(row) * std::size_t(width_) + std::size_t(col)];
-  } else {
-    const std::uint64_t k = key(col, row);
-    const std::size_t mask = table_keys_.size() - 1;
-    std::size_t s = slot_of(k);
-    while (table_keys_[s] != k && table_keys_[s] != kEmptyKey) s = (s + 1) & mask;
-    if (table_keys_[s] == kEmptyKey) table_keys_[s] = k, table_ids_[s] = kNone;
-    id = &table_ids_[s];
-  }
-  if (*id == kNone) {
-    *id = std::int32_t(column_.size());
+  const std::uint64_t k = key(col, row);
+  const std::size_t mask = table_keys_.size() - 1;
+  std::size_t s = slot_of(k);
+  while (table_keys_[s] != k && table_keys_[s] != kEmptyKey) s = (s + 1) & mask;
+  if (table_keys_[s] == kEmptyKey) table_keys_[s] = k, table_ids_[s] = kNone;
+  std::int32_t& id = table_ids_[s];
+  if (id == kNone) {
+    id = std::int32_t(column_.size());
     column_.push_back(col), row_.push_back(row), zmax_.push_back(z), count_.push_back(0);
   }
-  return std::uint32_t(*id);
+  return std::uint32_t(id);
 }
 
 float BevGrid::distance(std::size_t a, std::size_t b) const {

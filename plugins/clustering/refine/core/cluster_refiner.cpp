@@ -9,6 +9,42 @@
 
 namespace pnlidar::refine {
 
+namespace {
+// All three coordinates finite: x * 0 is 0 for a finite x and NaN for an infinite or NaN one
+// (one compare instead of three classifications).
+bool finite(float x, float y, float z) { return x * 0.0f + y * 0.0f + z * 0.0f == 0.0f; }
+}  // namespace
+
+// The box, the x, y sums and the count of cluster k's finite points, and the check that each
+// index is inside the cloud. Plain locals, so that the loop stays in registers. Nearly every
+// cluster is all finite: the first pass does not test each point, since a NaN or an infinity
+// shows in the sums; only then does a second pass skip the bad points.
+ClusterRefiner::Extent ClusterRefiner::measure(const clustering::CloudView& cloud, std::span<const std::uint32_t> given,
+                                               std::size_t k) {
+  const float* data = cloud.data;
+  const std::size_t stride = cloud.stride, size = cloud.size;
+  for (int pass = 0; pass < 2; ++pass) {
+    const bool check = pass == 1;
+    float x0 = 1e30f, y0 = 1e30f, z0 = 1e30f, x1 = -1e30f, y1 = -1e30f, z1 = -1e30f, sz = 0;
+    double sx = 0, sy = 0;
+    std::size_t n = 0;
+    for (std::uint32_t i : given) {
+      if (i >= size)
+        throw std::out_of_range("cluster " + std::to_string(k) + " holds point " + std::to_string(i) + " of a cloud of " +
+                                std::to_string(size) + " points");
+      const float* p = data + std::size_t(i) * stride;
+      const float x = p[0], y = p[1], z = p[2];
+      if (check && !finite(x, y, z)) continue;
+      x0 = std::min(x0, x), y0 = std::min(y0, y), z0 = std::min(z0, z);
+      x1 = std::max(x1, x), y1 = std::max(y1, y), z1 = std::max(z1, z);
+      sx += x, sy += y, sz += z, ++n;
+    }
+    // A float sum of finite z may overflow to infinity; then the careful pass runs needlessly.
+    if (check || finite(float(sx), float(sy), sz)) return Extent{Box{{x0, y0, z0}, {x1, y1, z1}}, sx, sy, n};
+  }
+  return {};
+}
+
 std::string RefineConfig::problem() const {
   auto positive = [](float v) { return std::isfinite(v) && v > 0; };
   if (!positive(residue_height)) return "residue_height: must be > 0";
@@ -55,20 +91,12 @@ void ClusterRefiner::refine(const clustering::CloudView& cloud, std::span<const 
                               " indices");
     const auto given = indices.subspan(offsets[k], offsets[k + 1] - offsets[k]);
     std::span<const std::uint32_t> members = given;
-    Extent extent;
-    bool all_finite = true;
-    for (std::uint32_t i : given) {
-      if (i >= cloud.size)
-        throw std::out_of_range("cluster " + std::to_string(k) + " holds point " + std::to_string(i) + " of a cloud of " +
-                                std::to_string(cloud.size) + " points");
-      const bool finite = std::isfinite(cloud.x(i)) && std::isfinite(cloud.y(i)) && std::isfinite(cloud.z(i));
-      all_finite = all_finite && finite;
-      if (finite) extent.add(cloud.x(i), cloud.y(i), cloud.z(i));
-    }
+    const Extent extent = measure(cloud, given, k);
+    const bool all_finite = extent.finite == given.size();
     if (!all_finite) {
       finite_.clear();
       for (std::uint32_t i : given)
-        if (std::isfinite(cloud.x(i)) && std::isfinite(cloud.y(i)) && std::isfinite(cloud.z(i))) finite_.push_back(i);
+        if (finite(cloud.x(i), cloud.y(i), cloud.z(i))) finite_.push_back(i);
       stats_.non_finite_points += given.size() - finite_.size();
       members = finite_;
     }
@@ -89,7 +117,7 @@ void ClusterRefiner::split_cluster(const clustering::CloudView& cloud, std::span
   const Box& box = extent.box;
   // Flat (a ring of floor, a mat): no residue above a body, no peak above a saddle.
   if (box.hi[2] - box.lo[2] < std::max(config_.residue_height, config_.min_prominence)) {
-    emit_whole(cloud, members);
+    emit_whole(members, box);
     return;
   }
   const double range = std::hypot(extent.sx, extent.sy) / double(members.size());
@@ -102,7 +130,8 @@ void ClusterRefiner::split_cluster(const clustering::CloudView& cloud, std::span
   // The box of the body's cells bounds its footprint: most clusters are too small to look further.
   const bool wide = config_.split && body_box_diagonal() > config_.split_min_width;
   if (!wide && (residue == 0 || config_.ground_residue == ResidueMode::kDrop)) {
-    emit_body(cloud, members, residue > 0);
+    if (residue > 0) emit_body(cloud, members);
+    else emit_whole(members, box);
     return;
   }
   if (residue == 0) label_.assign(grid_.cells(), -1);  // else it holds the residue patches' labels
@@ -115,7 +144,8 @@ void ClusterRefiner::split_cluster(const clustering::CloudView& cloud, std::span
       if (!residue_[cell]) label_[cell] = body_label;
     ++next_label;
   }
-  emit_parts(cloud, members, body_label, next_label);
+  if (residue == 0 && one_label()) emit_whole(members, box);  // nothing was cut
+  else emit_parts(cloud, members, body_label, next_label);
 }
 
 // The body (all but the residue) in its 8-connected components; components wider than a
@@ -129,8 +159,15 @@ void ClusterRefiner::split_body(std::int32_t& next_label) {
   parent_.assign(grid_.cells(), -1);
   peak_of_label_.clear();
   peak_first_label_ = next_label;
-  for (std::int32_t c = body_label; c < components_end; ++c)
-    if (component_widths_[std::size_t(c - body_label)] > config_.split_min_width) watershed_component(c, next_label);
+  bucket_cells(body_label, components_end);
+  component_cells_.assign(bucket_cells_.begin(), bucket_cells_.end());  // the buckets are reused below
+  component_begin_.assign(bucket_begin_.begin(), bucket_begin_.end());
+  for (std::int32_t c = body_label; c < components_end; ++c) {
+    const std::size_t k = std::size_t(c - body_label);
+    if (component_widths_[k] > config_.split_min_width)
+      watershed_component({component_cells_.data() + component_begin_[k], component_begin_[k + 1] - component_begin_[k]},
+                          next_label);
+  }
   cut_wide_parts(next_label);
   absorb_small_parts(body_label, next_label);
 }
@@ -150,64 +187,80 @@ void ClusterRefiner::Moments::solve_axis() {
   if (n < 1) return;
   mx = sx / n, my = sy / n;
   const double cxx = sxx / n - mx * mx, cyy = syy / n - my * my, cxy = sxy / n - mx * my;
-  const double angle = 0.5 * std::atan2(2 * cxy, cxx - cyy);
-  ux = std::cos(angle), uy = std::sin(angle);
-}
-
-void ClusterRefiner::emit_whole(const clustering::CloudView& cloud, std::span<const std::uint32_t> members) {
-  Part part{std::uint32_t(part_points_.size()), 0, {1e30f, 1e30f, 1e30f}, {-1e30f, -1e30f, -1e30f}, false};
-  for (std::uint32_t i : members) {
-    part_points_.push_back(i);
-    const float xyz[3] = {cloud.x(i), cloud.y(i), cloud.z(i)};
-    for (int a = 0; a < 3; ++a) part.lo[a] = std::min(part.lo[a], xyz[a]), part.hi[a] = std::max(part.hi[a], xyz[a]);
-  }
-  part.end = std::uint32_t(part_points_.size());
-  parts_.push_back(part);
-}
-
-// One part: the members outside residue cells (all of them when `has_residue` is false).
-void ClusterRefiner::emit_body(const clustering::CloudView& cloud, std::span<const std::uint32_t> members, bool has_residue) {
-  if (!has_residue) {
-    emit_whole(cloud, members);
+  // The major axis, at half the angle of (cxx - cyy, 2 cxy), from the half-angle formulas.
+  const double d = cxx - cyy, r = std::sqrt(d * d + 4 * cxy * cxy);
+  if (r == 0) {
+    ux = 1, uy = 0;
     return;
   }
-  Part part{std::uint32_t(part_points_.size()), 0, {1e30f, 1e30f, 1e30f}, {-1e30f, -1e30f, -1e30f}, false};
+  const double cos2 = d / r;
+  ux = std::sqrt(std::max(0.0, 0.5 * (1 + cos2))), uy = std::copysign(std::sqrt(std::max(0.0, 0.5 * (1 - cos2))), cxy);
+}
+
+bool ClusterRefiner::one_label() const {
+  const auto cells = grid_.occupied_cells();
+  return std::all_of(cells.begin(), cells.end(), [&](std::uint32_t cell) { return label_[cell] == label_[cells[0]]; });
+}
+
+// The cluster as it came: its box is the one measured.
+void ClusterRefiner::emit_whole(std::span<const std::uint32_t> members, const Box& box) {
+  const std::uint32_t begin = std::uint32_t(part_points_.size());
+  part_points_.insert(part_points_.end(), members.begin(), members.end());
+  parts_.push_back(Part{begin, std::uint32_t(part_points_.size()), {box.lo[0], box.lo[1], box.lo[2]},
+                        {box.hi[0], box.hi[1], box.hi[2]}, false});
+}
+
+// One part: the members outside residue cells.
+void ClusterRefiner::emit_body(const clustering::CloudView& cloud, std::span<const std::uint32_t> members) {
+  Box box{{1e30f, 1e30f, 1e30f}, {-1e30f, -1e30f, -1e30f}};
+  const std::uint32_t begin = std::uint32_t(part_points_.size());
   for (std::size_t k = 0; k < members.size(); ++k) {
     if (residue_[grid_.cell_of(k)]) continue;
     const std::uint32_t i = members[k];
     part_points_.push_back(i);
-    const float xyz[3] = {cloud.x(i), cloud.y(i), cloud.z(i)};
-    for (int a = 0; a < 3; ++a) part.lo[a] = std::min(part.lo[a], xyz[a]), part.hi[a] = std::max(part.hi[a], xyz[a]);
+    box.add(cloud.x(i), cloud.y(i), cloud.z(i));
   }
-  part.end = std::uint32_t(part_points_.size());
-  if (part.end > part.begin) parts_.push_back(part);
+  const std::uint32_t end = std::uint32_t(part_points_.size());
+  if (end > begin) parts_.push_back(Part{begin, end, {box.lo[0], box.lo[1], box.lo[2]}, {box.hi[0], box.hi[1], box.hi[2]}, false});
 }
 
-// Appends one Part per non-empty label, its points in the order of `members`.
+// Appends one Part per non-empty label, its points in the order of `members`; the parts'
+// boxes are gathered in the same pass.
 void ClusterRefiner::emit_parts(const clustering::CloudView& cloud, std::span<const std::uint32_t> members,
                                 std::int32_t body_label, std::int32_t end_label) {
-  part_size_.assign(std::size_t(end_label) + 1, 0);
-  for (std::size_t k = 0; k < members.size(); ++k) ++part_size_[std::size_t(label_[grid_.cell_of(k)]) + 1];
+  part_size_.assign(std::size_t(end_label) + 1, 0);  // counted by cells, not by points
+  for (std::uint32_t cell : grid_.occupied_cells()) part_size_[std::size_t(label_[cell]) + 1] += grid_.count(cell);
   const std::uint32_t base = std::uint32_t(part_points_.size());
   std::uint32_t offset = base;
-  for (std::size_t l = 0; l < std::size_t(end_label); ++l) {  // part_size_[l]: where label l begins
+  for (std::size_t l = 0; l < std::size_t(end_label); ++l) {  // part_size_[l + 1]: where label l begins
     const std::uint32_t size = part_size_[l + 1];
     part_size_[l + 1] = offset;
     offset += size;
   }
   part_points_.resize(offset);
-  for (std::size_t k = 0; k < members.size(); ++k) part_points_[part_size_[std::size_t(label_[grid_.cell_of(k)]) + 1]++] = members[k];
+  part_boxes_.assign(std::size_t(end_label), Box{{1e30f, 1e30f, 1e30f}, {-1e30f, -1e30f, -1e30f}});
+  {  // locals: the stores cannot alias them
+    const std::int32_t* label = label_.data();
+    std::uint32_t* points = part_points_.data();
+    std::uint32_t* fill = part_size_.data() + 1;
+    Box* boxes = part_boxes_.data();
+    for (std::size_t k = 0; k < members.size(); ++k) {
+      const std::int32_t l = label[grid_.cell_of(k)];
+      const std::uint32_t i = members[k];
+      points[fill[l]++] = i;
+      if (l >= 0) {
+        const float* p = cloud.data + std::size_t(i) * cloud.stride;
+        boxes[l].add(p[0], p[1], p[2]);
+      }
+    }
+  }
   std::uint32_t begin = base;
   for (std::int32_t l = 0; l < end_label; ++l) {
     const std::uint32_t end = part_size_[std::size_t(l) + 1];
     const bool residue = l < body_label;
     if (end > begin && !(residue && config_.ground_residue == ResidueMode::kDrop)) {
-      Part part{begin, end, {1e30f, 1e30f, 1e30f}, {-1e30f, -1e30f, -1e30f}, residue};
-      for (std::uint32_t p = begin; p < end; ++p) {
-        const float xyz[3] = {cloud.x(part_points_[p]), cloud.y(part_points_[p]), cloud.z(part_points_[p])};
-        for (int a = 0; a < 3; ++a) part.lo[a] = std::min(part.lo[a], xyz[a]), part.hi[a] = std::max(part.hi[a], xyz[a]);
-      }
-      parts_.push_back(part);
+      const Box& box = part_boxes_[std::size_t(l)];
+      parts_.push_back(Part{begin, end, {box.lo[0], box.lo[1], box.lo[2]}, {box.hi[0], box.hi[1], box.hi[2]}, residue});
     }
     begin = end;
   }
@@ -224,7 +277,8 @@ void ClusterRefiner::write_output(clustering::Clusters& out) {
     while (group_[p] != std::int32_t(p)) p = std::uint32_t(group_[p]);
     return p;
   };
-  std::stable_sort(order_.begin(), order_.end(), [&](std::uint32_t a, std::uint32_t b) { return root(a) < root(b); });
+  if (stats_.joins > 0)  // else every part is its own group, in order already
+    std::stable_sort(order_.begin(), order_.end(), [&](std::uint32_t a, std::uint32_t b) { return root(a) < root(b); });
   staged_.clear();
   for (std::size_t k = 0; k < order_.size();) {
     const std::size_t first = staged_.indices.size();

@@ -54,29 +54,29 @@ class ClusterRefiner {
     bool residue = false;              // ground residue: never joined
   };
 
-  // The box and the sum of x, y of a cluster's finite points, gathered while checking them.
+  // The box, the sum of x, y and the count of a cluster's finite points.
   struct Extent {
-    Box box{{1e30f, 1e30f, 1e30f}, {-1e30f, -1e30f, -1e30f}};
+    Box box;
     double sx = 0, sy = 0;
-    void add(float x, float y, float z) {
-      const float p[3] = {x, y, z};
-      for (int a = 0; a < 3; ++a) box.lo[a] = p[a] < box.lo[a] ? p[a] : box.lo[a], box.hi[a] = p[a] > box.hi[a] ? p[a] : box.hi[a];
-      sx += x, sy += y;
-    }
+    std::size_t finite = 0;
   };
+  static Extent measure(const clustering::CloudView& cloud, std::span<const std::uint32_t> given, std::size_t k);
   void split_cluster(const clustering::CloudView& cloud, std::span<const std::uint32_t> members, const Extent& extent);
   std::size_t mark_residue();
   std::size_t keep_wide_residue();
   void label_components(bool residue_cells, std::int32_t& next_label);
   void split_body(std::int32_t& next_label);
-  void watershed_component(std::int32_t component, std::int32_t& next_label);
+  void watershed_component(std::span<const std::uint32_t> cells, std::int32_t& next_label);
+  void bucket_cells(std::int32_t first, std::int32_t end);
+  std::span<const std::uint32_t> bucket(std::int32_t first, std::int32_t label) const;
   void cut_wide_parts(std::int32_t& next_label);
   bool cut_to_head(std::int32_t label, std::int32_t& next_label);
   void absorb_small_parts(std::int32_t first_label, std::int32_t end_label);
   void emit_parts(const clustering::CloudView& cloud, std::span<const std::uint32_t> members,
                   std::int32_t body_label, std::int32_t end_label);
-  void emit_whole(const clustering::CloudView& cloud, std::span<const std::uint32_t> members);
-  void emit_body(const clustering::CloudView& cloud, std::span<const std::uint32_t> members, bool has_residue);
+  bool one_label() const;  // every cell in one part
+  void emit_whole(std::span<const std::uint32_t> members, const Box& box);
+  void emit_body(const clustering::CloudView& cloud, std::span<const std::uint32_t> members);
   void join_parts();
   bool joinable(const Part& a, const Part& b, float& gap) const;
   void write_output(clustering::Clusters& out);
@@ -95,6 +95,7 @@ class ClusterRefiner {
   std::vector<std::uint8_t> residue_;
   std::vector<std::int32_t> parent_;
   std::vector<std::uint32_t> stack_, sorted_cells_, part_size_;
+  std::vector<std::uint64_t> height_keys_;  // watershed: cells by height, as sortable keys
   std::vector<std::uint64_t> contacts_;
   std::vector<std::int32_t> into_;
   std::vector<std::array<int, 4>> patch_box_;  // residue patches: min col, min row, max col, max row
@@ -114,10 +115,13 @@ class ClusterRefiner {
     float extent() const { return n <= 0 ? 0.0f : float(hi - lo); }
   };
   std::vector<Moments> moments_;
+  std::vector<std::uint32_t> bucket_cells_, bucket_begin_, bucket_fill_;  // cells by label
+  std::vector<std::uint32_t> component_cells_, component_begin_;         // the same, for components
   std::vector<float> widths_, component_widths_;
   std::vector<std::uint32_t> finite_;       // the current cluster's finite members
   std::vector<std::uint32_t> part_points_;  // every part's points, part after part
   std::vector<Part> parts_;
+  std::vector<Box> part_boxes_;             // emit_parts: the box of each label
   std::vector<std::int32_t> group_;         // join: union-find over parts
   std::vector<Part> group_box_;             // join: the box of each group, at its root
   std::vector<std::uint32_t> order_;

@@ -49,14 +49,22 @@ void ClusterRefiner::join_parts() {
   std::sort(order_.begin(), order_.end(), [&](std::uint32_t a, std::uint32_t b) {
     return parts_[a].lo[0] < parts_[b].lo[0] || (parts_[a].lo[0] == parts_[b].lo[0] && a < b);
   });
+  // A part that alone does not fit a person (a wall, a row of seats) cannot be in a union
+  // that does, so it is no candidate; this also keeps the sweep short beside long parts.
+  auto candidate = [&](const Part& p) {
+    return !p.residue && p.hi[0] - p.lo[0] <= config_.join_max_width && p.hi[1] - p.lo[1] <= config_.join_max_width &&
+           p.hi[2] - p.lo[2] <= config_.join_max_height;
+  };
+  order_.erase(std::remove_if(order_.begin(), order_.end(), [&](std::uint32_t p) { return !candidate(parts_[p]); }),
+               order_.end());
+  const std::size_t candidates = order_.size();
   pairs_.clear();
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < candidates; ++i) {
     const Part& a = parts_[order_[i]];
-    if (a.residue) continue;
-    for (std::size_t j = i + 1; j < n && parts_[order_[j]].lo[0] <= a.hi[0] + config_.join_gap; ++j) {
+    for (std::size_t j = i + 1; j < candidates && parts_[order_[j]].lo[0] <= a.hi[0] + config_.join_gap; ++j) {
       const Part& b = parts_[order_[j]];
       float gap = 0;
-      if (!b.residue && joinable(a, b, gap))
+      if (joinable(a, b, gap))
         pairs_.push_back({gap, std::min(order_[i], order_[j]), std::max(order_[i], order_[j])});
     }
   }

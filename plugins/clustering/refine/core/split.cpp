@@ -2,6 +2,7 @@
 // height-map watershed, the body cut, and giving small parts back to their neighbours.
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -11,6 +12,12 @@ namespace pnlidar::refine {
 
 namespace {
 constexpr std::int32_t kUnlabelled = -1;
+
+// A float's bits as an unsigned integer in the same order as the floats (finite values).
+std::uint32_t ordered_bits(float v) {
+  const std::uint32_t bits = std::bit_cast<std::uint32_t>(v == 0.0f ? 0.0f : v);  // -0 sorts as 0
+  return bits & 0x80000000u ? ~bits : bits | 0x80000000u;
+}
 }  // namespace
 
 std::int32_t ClusterRefiner::find(std::int32_t c) {
@@ -35,8 +42,8 @@ std::size_t ClusterRefiner::mark_residue() {
   const int reach = int(config_.residue_radius / g.cell());
   auto high_near = [&](std::uint32_t cell) {
     if (reach == 1) {
-      for (const std::int32_t n : g.neighbours(cell))
-        if (n != BevGrid::kNone && g.zmax(std::size_t(n)) >= threshold) return true;
+      for (const std::uint32_t n : g.adjacent(cell))
+        if (g.zmax(n) >= threshold) return true;
       return g.zmax(cell) >= threshold;
     }
     for (int dr = -reach; dr <= reach; ++dr)
@@ -79,6 +86,26 @@ std::size_t ClusterRefiner::keep_wide_residue() {
   return residue_points;
 }
 
+// The cells of each label in [first, end), ascending, as one list: label l's cells are
+// bucket_cells_[bucket_begin_[l - first], bucket_begin_[l - first + 1]). Steps that visit one
+// label at a time read its bucket instead of scanning every cell again.
+void ClusterRefiner::bucket_cells(std::int32_t first, std::int32_t end) {
+  const std::size_t n = std::size_t(end - first);
+  bucket_begin_.assign(n + 1, 0);
+  for (std::uint32_t cell : grid_.occupied_cells())
+    if (label_[cell] >= first && label_[cell] < end) ++bucket_begin_[std::size_t(label_[cell] - first) + 1];
+  for (std::size_t l = 0; l < n; ++l) bucket_begin_[l + 1] += bucket_begin_[l];
+  bucket_cells_.resize(bucket_begin_[n]);
+  bucket_fill_.assign(bucket_begin_.begin(), bucket_begin_.end() - 1);
+  for (std::uint32_t cell : grid_.occupied_cells())
+    if (label_[cell] >= first && label_[cell] < end) bucket_cells_[bucket_fill_[std::size_t(label_[cell] - first)]++] = cell;
+}
+
+std::span<const std::uint32_t> ClusterRefiner::bucket(std::int32_t first, std::int32_t label) const {
+  const std::size_t l = std::size_t(label - first);
+  return {bucket_cells_.data() + bucket_begin_[l], bucket_begin_[l + 1] - bucket_begin_[l]};
+}
+
 // Connected components (8-neighbour) of the unlabelled occupied cells that are residue
 // (residue_cells) or body (!residue_cells); each gets the next label.
 void ClusterRefiner::label_components(bool residue_cells, std::int32_t& next_label) {
@@ -91,10 +118,10 @@ void ClusterRefiner::label_components(bool residue_cells, std::int32_t& next_lab
     while (!stack_.empty()) {
       const std::uint32_t cell = stack_.back();
       stack_.pop_back();
-      for (const std::int32_t n : g.neighbours(cell)) {
-        if (n == BevGrid::kNone || label_[std::size_t(n)] != kUnlabelled || bool(residue_[std::size_t(n)]) != residue_cells) continue;
-        label_[std::size_t(n)] = label;
-        stack_.push_back(std::uint32_t(n));
+      for (const std::uint32_t n : g.adjacent(cell)) {
+        if (label_[n] != kUnlabelled || bool(residue_[n]) != residue_cells) continue;
+        label_[n] = label;
+        stack_.push_back(n);
       }
     }
   }
@@ -106,19 +133,20 @@ void ClusterRefiner::label_components(bool residue_cells, std::int32_t& next_lab
 // peak rises at least min_prominence above this saddle. Neighbours across a cliff (a
 // trolley's top beside a person's shoulders) are not joined. Empty cells are bottomless, so
 // parts with a gap between them never meet. Each surviving part gets the next label.
-void ClusterRefiner::watershed_component(std::int32_t component, std::int32_t& next_label) {
+void ClusterRefiner::watershed_component(std::span<const std::uint32_t> cells, std::int32_t& next_label) {
   const BevGrid& g = grid_;
-  sorted_cells_.clear();
-  for (std::uint32_t cell : g.occupied_cells())
-    if (label_[cell] == component) sorted_cells_.push_back(cell);
   auto higher = [&](std::uint32_t a, std::uint32_t b) { return g.zmax(a) > g.zmax(b) || (g.zmax(a) == g.zmax(b) && a < b); };
-  std::sort(sorted_cells_.begin(), sorted_cells_.end(), higher);
+  // Highest first, ties by cell id: sorted as one integer key per cell, not through heights.
+  height_keys_.resize(cells.size());
+  for (std::size_t k = 0; k < cells.size(); ++k)
+    height_keys_[k] = (std::uint64_t(~ordered_bits(g.zmax(cells[k]))) << 32) | cells[k];
+  std::sort(height_keys_.begin(), height_keys_.end());
+  sorted_cells_.resize(cells.size());
+  for (std::size_t k = 0; k < cells.size(); ++k) sorted_cells_[k] = std::uint32_t(height_keys_[k]);
   auto linked = [&](std::size_t a, std::size_t b) { return std::abs(g.zmax(a) - g.zmax(b)) <= config_.max_step; };
   for (std::uint32_t cell : sorted_cells_) {
     std::int32_t best = -1;
-    for (const std::int32_t found : g.neighbours(cell)) {
-      if (found == BevGrid::kNone) continue;
-      const std::size_t n = std::size_t(found);
+    for (const std::uint32_t n : g.adjacent(cell)) {
       if (parent_[n] < 0 || !linked(n, cell)) continue;
       if (best < 0 || g.zmax(n) < g.zmax(std::size_t(best)) || (g.zmax(n) == g.zmax(std::size_t(best)) && std::int32_t(n) < best))
         best = std::int32_t(n);
@@ -128,9 +156,9 @@ void ClusterRefiner::watershed_component(std::int32_t component, std::int32_t& n
       continue;
     }
     parent_[cell] = find(best);
-    for (const std::int32_t n : g.neighbours(cell)) {
-      if (n == BevGrid::kNone || parent_[std::size_t(n)] < 0 || !linked(std::size_t(n), cell)) continue;
-      const std::int32_t a = find(n), b = find(std::int32_t(cell));
+    for (const std::uint32_t n : g.adjacent(cell)) {
+      if (parent_[n] < 0 || !linked(n, cell)) continue;
+      const std::int32_t a = find(std::int32_t(n)), b = find(std::int32_t(cell));
       if (a == b) continue;
       const bool a_higher = higher(std::uint32_t(a), std::uint32_t(b));
       const std::int32_t low = a_higher ? b : a, high = a_higher ? a : b;
@@ -176,17 +204,17 @@ bool ClusterRefiner::cut_to_head(std::int32_t label, std::int32_t& next_label) {
   const std::uint32_t peak = peak_of_label_[std::size_t(label - peak_first_label_)];
   const float peak_z = g.zmax(peak), height = peak_z - g.min_z();
   if (height < config_.head_min_height || height > config_.head_max_height) return false;
+  const auto cells = bucket(peak_first_label_, label);
   double around = 0;
   std::size_t n = 0;
-  for (std::uint32_t cell : g.occupied_cells()) {
-    if (label_[cell] != label) continue;
+  for (std::uint32_t cell : cells) {
     const float d = g.distance(cell, peak);
     if (d >= 0.5f * config_.body_radius && d <= config_.body_radius) around += g.zmax(cell), ++n;
   }
   if (n == 0 || around / double(n) > double(peak_z - config_.head_drop)) return false;
   std::size_t cut = 0;
-  for (std::uint32_t cell : g.occupied_cells())
-    if (label_[cell] == label && g.distance(cell, peak) > config_.body_radius) label_[cell] = kUnlabelled, ++cut;
+  for (std::uint32_t cell : cells)
+    if (g.distance(cell, peak) > config_.body_radius) label_[cell] = kUnlabelled, ++cut;
   // The cut cells are unlabelled body cells now: their components are the new parts.
   if (cut > 0) label_components(false, next_label);
   return cut > 0;
@@ -195,6 +223,7 @@ bool ClusterRefiner::cut_to_head(std::int32_t label, std::int32_t& next_label) {
 void ClusterRefiner::cut_wide_parts(std::int32_t& next_label) {
   const std::int32_t end = next_label;
   footprint_widths(peak_first_label_, end);
+  bucket_cells(peak_first_label_, end);
   for (std::int32_t label = peak_first_label_; label < end; ++label)
     if (widths_[std::size_t(label - peak_first_label_)] > config_.split_min_width && cut_to_head(label, next_label))
       ++stats_.body_cuts;
@@ -212,9 +241,8 @@ void ClusterRefiner::absorb_small_parts(std::int32_t first_label, std::int32_t e
   contacts_.clear();  // (small label - first) << 32 | (large label - first), one per touching cell pair
   for (std::uint32_t cell : g.occupied_cells()) {
     if (!small(label_[cell])) continue;
-    for (const std::int32_t n : g.neighbours(cell)) {
-      if (n == BevGrid::kNone) continue;
-      const std::int32_t other = label_[std::size_t(n)];
+    for (const std::uint32_t n : g.adjacent(cell)) {
+      const std::int32_t other = label_[n];
       if (other >= first_label && !small(other))
         contacts_.push_back((std::uint64_t(label_[cell] - first_label) << 32) | std::uint64_t(other - first_label));
     }
