@@ -154,18 +154,18 @@ void ClusterRefiner::split_body(std::int32_t& next_label) {
   const std::int32_t body_label = next_label;
   label_components(false, next_label);
   const std::int32_t components_end = next_label;
-  footprint_widths(body_label, components_end);
+  footprint_widths(component_cells_, component_begin_);
   component_widths_.assign(widths_.begin(), widths_.end());  // widths_ is reused below
+  // The component lists are refilled by the body cut's own labelling below: keep them.
+  watershed_cells_.assign(component_cells_.begin(), component_cells_.end());
+  watershed_begin_.assign(component_begin_.begin(), component_begin_.end());
   parent_.assign(grid_.cells(), -1);
   peak_of_label_.clear();
   peak_first_label_ = next_label;
-  bucket_cells(body_label, components_end);
-  component_cells_.assign(bucket_cells_.begin(), bucket_cells_.end());  // the buckets are reused below
-  component_begin_.assign(bucket_begin_.begin(), bucket_begin_.end());
   for (std::int32_t c = body_label; c < components_end; ++c) {
     const std::size_t k = std::size_t(c - body_label);
     if (component_widths_[k] > config_.split_min_width)
-      watershed_component({component_cells_.data() + component_begin_[k], component_begin_[k + 1] - component_begin_[k]},
+      watershed_component({watershed_cells_.data() + watershed_begin_[k], watershed_begin_[k + 1] - watershed_begin_[k]},
                           next_label);
   }
   cut_wide_parts(next_label);

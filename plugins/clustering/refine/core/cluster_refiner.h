@@ -81,7 +81,7 @@ class ClusterRefiner {
   bool joinable(const Part& a, const Part& b, float& gap) const;
   void write_output(clustering::Clusters& out);
 
-  void footprint_widths(std::int32_t first, std::int32_t end);
+  void footprint_widths(std::span<const std::uint32_t> cells, std::span<const std::uint32_t> begin);
   float body_box_diagonal() const;
   std::int32_t find(std::int32_t c);
 
@@ -94,7 +94,7 @@ class ClusterRefiner {
   std::vector<std::int32_t> label_;
   std::vector<std::uint8_t> residue_;
   std::vector<std::int32_t> parent_;
-  std::vector<std::uint32_t> stack_, sorted_cells_, part_size_;
+  std::vector<std::uint32_t> sorted_cells_, part_size_;
   std::vector<std::uint64_t> height_keys_;  // watershed: cells by height, as sortable keys
   std::vector<std::uint64_t> contacts_;
   std::vector<std::int32_t> into_;
@@ -114,9 +114,9 @@ class ClusterRefiner {
     }
     float extent() const { return n <= 0 ? 0.0f : float(hi - lo); }
   };
-  std::vector<Moments> moments_;
   std::vector<std::uint32_t> bucket_cells_, bucket_begin_, bucket_fill_;  // cells by label
-  std::vector<std::uint32_t> component_cells_, component_begin_;         // the same, for components
+  std::vector<std::uint32_t> component_cells_, component_begin_;         // label_components: its components
+  std::vector<std::uint32_t> watershed_cells_, watershed_begin_;         // the body's components
   std::vector<float> widths_, component_widths_;
   std::vector<std::uint32_t> finite_;       // the current cluster's finite members
   std::vector<std::uint32_t> part_points_;  // every part's points, part after part

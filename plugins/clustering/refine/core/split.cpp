@@ -107,23 +107,27 @@ std::span<const std::uint32_t> ClusterRefiner::bucket(std::int32_t first, std::i
 }
 
 // Connected components (8-neighbour) of the unlabelled occupied cells that are residue
-// (residue_cells) or body (!residue_cells); each gets the next label.
+// (residue_cells) or body (!residue_cells); each gets the next label. The cells of each new
+// component are listed too, in the order they were reached: component_cells_ from
+// component_begin_[k] to component_begin_[k + 1] for the k-th.
 void ClusterRefiner::label_components(bool residue_cells, std::int32_t& next_label) {
   const BevGrid& g = grid_;
+  component_cells_.clear();
+  component_begin_.assign(1, 0);
   for (std::uint32_t seed : g.occupied_cells()) {
     if (label_[seed] != kUnlabelled || bool(residue_[seed]) != residue_cells) continue;
     const std::int32_t label = next_label++;
     label_[seed] = label;
-    stack_.assign(1, seed);
-    while (!stack_.empty()) {
-      const std::uint32_t cell = stack_.back();
-      stack_.pop_back();
-      for (const std::uint32_t n : g.adjacent(cell)) {
+    component_cells_.push_back(seed);
+    // The list is its own stack: cells behind `next` are yet to be expanded.
+    for (std::size_t next = component_cells_.size() - 1; next < component_cells_.size(); ++next) {
+      for (const std::uint32_t n : g.adjacent(component_cells_[next])) {
         if (label_[n] != kUnlabelled || bool(residue_[n]) != residue_cells) continue;
         label_[n] = label;
-        stack_.push_back(n);
+        component_cells_.push_back(n);
       }
     }
+    component_begin_.push_back(std::uint32_t(component_cells_.size()));
   }
 }
 
@@ -176,25 +180,22 @@ void ClusterRefiner::watershed_component(std::span<const std::uint32_t> cells, s
   }
 }
 
-// The footprint width of every label in [first, end), into widths_: the extent along the
-// principal axis of the label's cells (centres weighted by their points), plus one cell.
-// Cells, not points: a few times fewer, and 8 cm is finer than any width compared here.
-void ClusterRefiner::footprint_widths(std::int32_t first, std::int32_t end) {
+// The footprint width of each group of cells (group k: cells[begin[k], begin[k + 1])), into
+// widths_: the extent along the principal axis of the cells' centres weighted by their
+// points, plus one cell. Cells, not points: a few times fewer, and 8 cm is finer than any
+// width compared here. The moments are sums of integers, exact in any order.
+void ClusterRefiner::footprint_widths(std::span<const std::uint32_t> cells, std::span<const std::uint32_t> begin) {
   const BevGrid& g = grid_;
-  const std::size_t n = std::size_t(end - first);
-  moments_.assign(n, {});
-  auto slot = [&](std::uint32_t cell) -> std::int64_t {
-    const std::int32_t l = label_[cell];
-    return !residue_[cell] && l >= first && l < end ? l - first : -1;
-  };
-  for (std::uint32_t cell : g.occupied_cells())
-    if (const std::int64_t s = slot(cell); s >= 0)
-      moments_[std::size_t(s)].add(g.column(cell), g.row(cell), double(g.count(cell)));
-  for (Moments& m : moments_) m.solve_axis();
-  for (std::uint32_t cell : g.occupied_cells())
-    if (const std::int64_t s = slot(cell); s >= 0) moments_[std::size_t(s)].project(g.column(cell), g.row(cell));
+  const std::size_t n = begin.size() - 1;
   widths_.resize(n);
-  for (std::size_t s = 0; s < n; ++s) widths_[s] = g.cell() * (moments_[s].extent() + 1.0f);
+  for (std::size_t k = 0; k < n; ++k) {
+    Moments m;
+    const auto group = cells.subspan(begin[k], begin[k + 1] - begin[k]);
+    for (std::uint32_t cell : group) m.add(g.column(cell), g.row(cell), double(g.count(cell)));
+    m.solve_axis();
+    for (std::uint32_t cell : group) m.project(g.column(cell), g.row(cell));
+    widths_[k] = g.cell() * (m.extent() + 1.0f);
+  }
 }
 
 // A part that is still wider than a person, under a head-like peak, keeps the cells within
@@ -222,8 +223,8 @@ bool ClusterRefiner::cut_to_head(std::int32_t label, std::int32_t& next_label) {
 
 void ClusterRefiner::cut_wide_parts(std::int32_t& next_label) {
   const std::int32_t end = next_label;
-  footprint_widths(peak_first_label_, end);
   bucket_cells(peak_first_label_, end);
+  footprint_widths(bucket_cells_, bucket_begin_);
   for (std::int32_t label = peak_first_label_; label < end; ++label)
     if (widths_[std::size_t(label - peak_first_label_)] > config_.split_min_width && cut_to_head(label, next_label))
       ++stats_.body_cuts;
