@@ -8,8 +8,8 @@
 namespace pnlidar::refine {
 
 void BevGrid::fill_adjacency() const {
-  adjacent_begin_.resize(cells() + 1);
-  adjacent_.resize(8 * cells());
+  grow(adjacent_begin_, cells() + 1);
+  grow(adjacent_, 8 * cells());
   std::uint32_t end = 0;
   for (std::size_t c = 0; c < cells(); ++c) {
     adjacent_begin_[c] = end;
@@ -38,7 +38,7 @@ void BevGrid::build(const clustering::CloudView& cloud, std::span<const std::uin
   const float inverse = 1.0f / cell_;
   clear_dense();
   column_.clear(), row_.clear(), zmax_.clear(), count_.clear();
-  cell_of_.resize(members.size());
+  grow(cell_of_, members.size());
   if (members.empty()) return;
   const double framed_cells = (double((box.hi[0] - x0_) * inverse) + 3) * (double((box.hi[1] - y0_) * inverse) + 3);
   dense_mode_ = framed_cells <= double(kMaxDenseCells);

@@ -20,6 +20,13 @@
 
 namespace pnlidar::refine {
 
+// Grows a buffer to at least n elements and never shrinks it: a resize down and up again
+// would fill the regrown part for nothing, cluster after cluster.
+template <class T>
+void grow(std::vector<T>& buffer, std::size_t n) {
+  if (buffer.size() < n) buffer.resize(n);
+}
+
 struct Box {
   float lo[3], hi[3];
   void add(float x, float y, float z) {

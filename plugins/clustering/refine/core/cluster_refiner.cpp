@@ -279,28 +279,42 @@ void ClusterRefiner::write_output(clustering::Clusters& out) {
   };
   if (stats_.joins > 0)  // else every part is its own group, in order already
     std::stable_sort(order_.begin(), order_.end(), [&](std::uint32_t a, std::uint32_t b) { return root(a) < root(b); });
+  // Each group's points, ascending: a single part whose points are in order already is read
+  // where it lies; the others are merged and sorted in staged_.
   staged_.clear();
+  outputs_.clear();
   for (std::size_t k = 0; k < order_.size();) {
-    const std::size_t first = staged_.indices.size();
     const std::uint32_t g = root(order_[k]);
-    for (; k < order_.size() && root(order_[k]) == g; ++k) {
-      const Part& part = parts_[order_[k]];
-      staged_.indices.insert(staged_.indices.end(), part_points_.begin() + part.begin, part_points_.begin() + part.end);
+    const std::size_t first = k;
+    while (k < order_.size() && root(order_[k]) == g) ++k;
+    const Part& lone = parts_[order_[first]];
+    const std::uint32_t* begin = part_points_.data() + lone.begin;
+    const std::uint32_t* end = part_points_.data() + lone.end;
+    if (k - first > 1 || !std::is_sorted(begin, end)) {
+      const std::size_t from = staged_.indices.size();
+      for (std::size_t j = first; j < k; ++j)
+        staged_.indices.insert(staged_.indices.end(), part_points_.begin() + parts_[order_[j]].begin,
+                               part_points_.begin() + parts_[order_[j]].end);
+      std::sort(staged_.indices.begin() + std::ptrdiff_t(from), staged_.indices.end());
+      outputs_.push_back({from, staged_.indices.size(), true});
+    } else {
+      outputs_.push_back({lone.begin, lone.end, false});
     }
-    if (!std::is_sorted(staged_.indices.begin() + std::ptrdiff_t(first), staged_.indices.end()))
-      std::sort(staged_.indices.begin() + std::ptrdiff_t(first), staged_.indices.end());
-    if (staged_.indices.size() - first < config_.min_points) staged_.indices.resize(first);
-    else staged_.offsets.push_back(std::uint32_t(staged_.indices.size()));
+    if (outputs_.back().end - outputs_.back().begin < config_.min_points) outputs_.pop_back();
   }
-  order_.resize(staged_.size());
-  for (std::size_t c = 0; c < staged_.size(); ++c) order_[c] = std::uint32_t(c);
-  std::sort(order_.begin(), order_.end(),
-            [&](std::uint32_t a, std::uint32_t b) { return staged_.members(a)[0] < staged_.members(b)[0]; });
+  // Clusters by their smallest member.
+  auto points_of = [&](const Output& o) { return (o.staged ? staged_.indices.data() : part_points_.data()) + o.begin; };
+  order_.resize(outputs_.size());
+  for (std::size_t c = 0; c < outputs_.size(); ++c) order_[c] = std::uint32_t(c);
+  std::sort(order_.begin(), order_.end(), [&](std::uint32_t a, std::uint32_t b) { return *points_of(outputs_[a]) < *points_of(outputs_[b]); });
   out.clear();
-  out.indices.reserve(staged_.indices.size());
+  std::size_t total = 0;
+  for (const Output& o : outputs_) total += o.end - o.begin;
+  out.indices.reserve(total);
+  out.offsets.reserve(outputs_.size() + 1);
   for (std::uint32_t c : order_) {
-    const auto m = staged_.members(c);
-    out.indices.insert(out.indices.end(), m.begin(), m.end());
+    const Output& o = outputs_[c];
+    out.indices.insert(out.indices.end(), points_of(o), points_of(o) + (o.end - o.begin));
     out.offsets.push_back(std::uint32_t(out.indices.size()));
   }
 }

@@ -98,7 +98,6 @@ class ClusterRefiner {
   std::vector<std::uint64_t> height_keys_;  // watershed: cells by height, as sortable keys
   std::vector<std::uint64_t> contacts_;
   std::vector<std::int32_t> into_;
-  std::vector<std::array<int, 4>> patch_box_;  // residue patches: min col, min row, max col, max row
   std::vector<std::uint32_t> peak_of_label_;  // watershed: the peak cell of each label
   std::int32_t peak_first_label_ = 0;
   std::int32_t residue_labels_ = 0;  // labels 0 .. residue_labels_ - 1 are residue patches
@@ -125,12 +124,18 @@ class ClusterRefiner {
   std::vector<std::int32_t> group_;         // join: union-find over parts
   std::vector<Part> group_box_;             // join: the box of each group, at its root
   std::vector<std::uint32_t> order_;
-  clustering::Clusters staged_;
+  clustering::Clusters staged_;             // output groups that had to be merged or sorted
+  struct Output {
+    std::size_t begin, end;  // in staged_.indices, or else in part_points_
+    bool staged;
+  };
+  std::vector<Output> outputs_;
   struct JoinPair {
     float gap;
     std::uint32_t a, b;
   };
   std::vector<JoinPair> pairs_;             // join candidates
+  std::vector<std::uint64_t> join_keys_;    // join: candidate parts by the low x of their box
 };
 
 }  // namespace pnlidar::refine

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "cluster_refiner.h"
+#include "sortable.h"
 
 namespace pnlidar::refine {
 
@@ -44,19 +45,18 @@ void ClusterRefiner::join_parts() {
   group_.resize(n);
   group_box_ = parts_;
   for (std::size_t p = 0; p < n; ++p) group_[p] = std::int32_t(p);
-  order_.resize(n);
-  for (std::size_t p = 0; p < n; ++p) order_[p] = std::uint32_t(p);
-  std::sort(order_.begin(), order_.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return parts_[a].lo[0] < parts_[b].lo[0] || (parts_[a].lo[0] == parts_[b].lo[0] && a < b);
-  });
   // A part that alone does not fit a person (a wall, a row of seats) cannot be in a union
   // that does, so it is no candidate; this also keeps the sweep short beside long parts.
   auto candidate = [&](const Part& p) {
     return !p.residue && p.hi[0] - p.lo[0] <= config_.join_max_width && p.hi[1] - p.lo[1] <= config_.join_max_width &&
            p.hi[2] - p.lo[2] <= config_.join_max_height;
   };
-  order_.erase(std::remove_if(order_.begin(), order_.end(), [&](std::uint32_t p) { return !candidate(parts_[p]); }),
-               order_.end());
+  join_keys_.clear();  // candidates by the low x of their box, as sortable keys
+  for (std::size_t p = 0; p < n; ++p)
+    if (candidate(parts_[p])) join_keys_.push_back((std::uint64_t(ordered_bits(parts_[p].lo[0])) << 32) | p);
+  std::sort(join_keys_.begin(), join_keys_.end());
+  order_.resize(join_keys_.size());
+  for (std::size_t k = 0; k < join_keys_.size(); ++k) order_[k] = std::uint32_t(join_keys_[k]);
   const std::size_t candidates = order_.size();
   pairs_.clear();
   for (std::size_t i = 0; i < candidates; ++i) {

@@ -2,22 +2,16 @@
 // height-map watershed, the body cut, and giving small parts back to their neighbours.
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <limits>
 
 #include "cluster_refiner.h"
+#include "sortable.h"
 
 namespace pnlidar::refine {
 
 namespace {
 constexpr std::int32_t kUnlabelled = -1;
-
-// A float's bits as an unsigned integer in the same order as the floats (finite values).
-std::uint32_t ordered_bits(float v) {
-  const std::uint32_t bits = std::bit_cast<std::uint32_t>(v == 0.0f ? 0.0f : v);  // -0 sorts as 0
-  return bits & 0x80000000u ? ~bits : bits | 0x80000000u;
-}
 }  // namespace
 
 std::int32_t ClusterRefiner::find(std::int32_t c) {
@@ -41,6 +35,7 @@ std::size_t ClusterRefiner::mark_residue() {
   if (high_points < config_.min_part_points) return 0;
   const int reach = int(config_.residue_radius / g.cell());
   auto high_near = [&](std::uint32_t cell) {
+    if (reach == 0) return false;  // the cell itself is low: that is why it is asked
     if (reach == 1) {
       for (const std::uint32_t n : g.adjacent(cell))
         if (g.zmax(n) >= threshold) return true;
@@ -67,20 +62,21 @@ std::size_t ClusterRefiner::keep_wide_residue() {
   label_.assign(g.cells(), -1);
   std::int32_t patches = 0;
   label_components(true, patches);
-  patch_box_.assign(std::size_t(patches), {std::numeric_limits<int>::max(), std::numeric_limits<int>::max(), -1, -1});
-  for (std::uint32_t cell : g.occupied_cells()) {
-    if (!residue_[cell]) continue;
-    auto& b = patch_box_[std::size_t(label_[cell])];
-    b[0] = std::min(b[0], g.column(cell)), b[1] = std::min(b[1], g.row(cell));
-    b[2] = std::max(b[2], g.column(cell)), b[3] = std::max(b[3], g.row(cell));
-  }
   std::size_t residue_points = 0;
-  for (std::uint32_t cell : g.occupied_cells()) {
-    if (!residue_[cell]) continue;
-    const auto& b = patch_box_[std::size_t(label_[cell])];
-    const float width = g.cell() * std::hypot(float(b[2] - b[0] + 1), float(b[3] - b[1] + 1));
-    if (width < config_.residue_min_width) residue_[cell] = 0, label_[cell] = -1;
-    else residue_points += g.count(cell);
+  for (std::int32_t patch = 0; patch < patches; ++patch) {
+    const auto cells = std::span<const std::uint32_t>(component_cells_)
+                           .subspan(component_begin_[std::size_t(patch)],
+                                    component_begin_[std::size_t(patch) + 1] - component_begin_[std::size_t(patch)]);
+    int lo[2] = {std::numeric_limits<int>::max(), std::numeric_limits<int>::max()}, hi[2] = {-1, -1};
+    for (std::uint32_t cell : cells) {
+      lo[0] = std::min(lo[0], g.column(cell)), lo[1] = std::min(lo[1], g.row(cell));
+      hi[0] = std::max(hi[0], g.column(cell)), hi[1] = std::max(hi[1], g.row(cell));
+    }
+    const float width = g.cell() * std::hypot(float(hi[0] - lo[0] + 1), float(hi[1] - lo[1] + 1));
+    for (std::uint32_t cell : cells) {
+      if (width < config_.residue_min_width) residue_[cell] = 0, label_[cell] = -1;
+      else residue_points += g.count(cell);
+    }
   }
   residue_labels_ = patches;  // the wide patches keep their labels; narrow ones' stay unused
   return residue_points;
@@ -122,7 +118,9 @@ void ClusterRefiner::label_components(bool residue_cells, std::int32_t& next_lab
     // The list is its own stack: cells behind `next` are yet to be expanded.
     for (std::size_t next = component_cells_.size() - 1; next < component_cells_.size(); ++next) {
       for (const std::uint32_t n : g.adjacent(component_cells_[next])) {
-        if (label_[n] != kUnlabelled || bool(residue_[n]) != residue_cells) continue;
+        // Residue cells all carry a patch label by the time the body is labelled, so the
+        // body's pass needs only the label.
+        if (label_[n] != kUnlabelled || (residue_cells && !residue_[n])) continue;
         label_[n] = label;
         component_cells_.push_back(n);
       }
