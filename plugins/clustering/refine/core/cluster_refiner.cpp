@@ -228,8 +228,24 @@ void ClusterRefiner::emit_body(const clustering::CloudView& cloud, std::span<con
 // boxes are gathered in the same pass.
 void ClusterRefiner::emit_parts(const clustering::CloudView& cloud, std::span<const std::uint32_t> members,
                                 std::int32_t body_label, std::int32_t end_label) {
-  part_size_.assign(std::size_t(end_label) + 1, 0);  // counted by cells, not by points
-  for (std::uint32_t cell : grid_.occupied_cells()) part_size_[std::size_t(label_[cell]) + 1] += grid_.count(cell);
+  // Sizes and cell spans counted by cells, not by points. A label whose cells span more than
+  // join_max_width plus the cells at its ends is wider than that, so it can never join: its
+  // points need no box.
+  part_size_.assign(std::size_t(end_label) + 1, 0);
+  label_cells_span_.assign(std::size_t(end_label), {std::numeric_limits<int>::max(), std::numeric_limits<int>::max(), -1, -1});
+  for (std::uint32_t cell : grid_.occupied_cells()) {
+    const std::int32_t l = label_[cell];
+    part_size_[std::size_t(l) + 1] += grid_.count(cell);
+    if (l < 0) continue;
+    auto& s = label_cells_span_[std::size_t(l)];
+    s[0] = std::min(s[0], grid_.column(cell)), s[1] = std::min(s[1], grid_.row(cell));
+    s[2] = std::max(s[2], grid_.column(cell)), s[3] = std::max(s[3], grid_.row(cell));
+  }
+  auto too_wide = [&](std::size_t l) {  // a cell of margin at each end for rounding at the borders
+    const auto& s = label_cells_span_[l];
+    const float inner = config_.join_max_width / grid_.cell();
+    return float(s[2] - s[0] - 2) > inner || float(s[3] - s[1] - 2) > inner;
+  };
   const std::uint32_t base = std::uint32_t(part_points_.size());
   std::uint32_t offset = base;
   for (std::size_t l = 0; l < std::size_t(end_label); ++l) {  // part_size_[l + 1]: where label l begins
@@ -244,11 +260,14 @@ void ClusterRefiner::emit_parts(const clustering::CloudView& cloud, std::span<co
     std::uint32_t* points = part_points_.data();
     std::uint32_t* fill = part_size_.data() + 1;
     Box* boxes = part_boxes_.data();
+    needs_box_.assign(std::size_t(end_label) + 1, 0);  // shifted by one, like fill: label -1 needs none
+    for (std::size_t l = 0; l < std::size_t(end_label); ++l) needs_box_[l + 1] = !too_wide(l);
+    const std::uint8_t* needs_box = needs_box_.data() + 1;
     for (std::size_t k = 0; k < members.size(); ++k) {
       const std::int32_t l = label[grid_.cell_of(k)];
       const std::uint32_t i = members[k];
       points[fill[l]++] = i;
-      if (l >= 0) {
+      if (needs_box[l]) {
         const float* p = cloud.data + std::size_t(i) * cloud.stride;
         boxes[l].add(p[0], p[1], p[2]);
       }
@@ -260,7 +279,8 @@ void ClusterRefiner::emit_parts(const clustering::CloudView& cloud, std::span<co
     const bool residue = l < body_label;
     if (end > begin && !(residue && config_.ground_residue == ResidueMode::kDrop)) {
       const Box& box = part_boxes_[std::size_t(l)];
-      parts_.push_back(Part{begin, end, {box.lo[0], box.lo[1], box.lo[2]}, {box.hi[0], box.hi[1], box.hi[2]}, residue});
+      parts_.push_back(Part{begin, end, {box.lo[0], box.lo[1], box.lo[2]}, {box.hi[0], box.hi[1], box.hi[2]}, residue,
+                            needs_box_[std::size_t(l) + 1] == 0});
     }
     begin = end;
   }

@@ -52,6 +52,7 @@ class ClusterRefiner {
     std::uint32_t begin = 0, end = 0;  // in part_points_
     float lo[3], hi[3];
     bool residue = false;              // ground residue: never joined
+    bool too_wide = false;             // its cells alone span more than a person: never joined, no box kept
   };
 
   // The box, the sum of x, y and the count of a cluster's finite points.
@@ -121,6 +122,8 @@ class ClusterRefiner {
   std::vector<std::uint32_t> part_points_;  // every part's points, part after part
   std::vector<Part> parts_;
   std::vector<Box> part_boxes_;             // emit_parts: the box of each label
+  std::vector<std::array<int, 4>> label_cells_span_;
+  std::vector<std::uint8_t> needs_box_;  // emit_parts: min col, min row, max col, max row
   std::vector<std::int32_t> group_;         // join: union-find over parts
   std::vector<Part> group_box_;             // join: the box of each group, at its root
   std::vector<std::uint32_t> order_;

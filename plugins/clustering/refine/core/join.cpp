@@ -48,7 +48,7 @@ void ClusterRefiner::join_parts() {
   // A part that alone does not fit a person (a wall, a row of seats) cannot be in a union
   // that does, so it is no candidate; this also keeps the sweep short beside long parts.
   auto candidate = [&](const Part& p) {
-    return !p.residue && p.hi[0] - p.lo[0] <= config_.join_max_width && p.hi[1] - p.lo[1] <= config_.join_max_width &&
+    return !p.residue && !p.too_wide && p.hi[0] - p.lo[0] <= config_.join_max_width && p.hi[1] - p.lo[1] <= config_.join_max_width &&
            p.hi[2] - p.lo[2] <= config_.join_max_height;
   };
   join_keys_.clear();  // candidates by the low x of their box, as sortable keys
