@@ -71,12 +71,14 @@ void BevGrid::bin_dense(const clustering::CloudView& cloud, std::span<const std:
   const float* data = cloud.data;
   const std::size_t stride = cloud.stride;
   const float ox = x0_, oy = y0_;
-  std::int32_t* index = dense_.data();
+  // The index seen from the frame's corner: cell (col, row) is at row * width + col.
+  std::int32_t* index = dense_.data() + dense_position(0, 0);
+  const std::size_t width = std::size_t(stride_);
   std::uint32_t* cell_of = cell_of_.data();
   for (std::size_t k = 0; k < n; ++k) {
     const float* p = data + std::size_t(members[k]) * stride;
     const int col = int((p[0] - ox) * inverse), row = int((p[1] - oy) * inverse);
-    std::int32_t& id = index[dense_position(col, row)];
+    std::int32_t& id = index[std::size_t(row) * width + std::size_t(col)];
     if (id == kNone) {
       id = std::int32_t(column_.size());
       column_.push_back(col), row_.push_back(row), zmax_.push_back(p[2]), count_.push_back(0);

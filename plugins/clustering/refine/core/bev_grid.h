@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -26,6 +27,10 @@ template <class T>
 void grow(std::vector<T>& buffer, std::size_t n) {
   if (buffer.size() < n) buffer.resize(n);
 }
+
+// The diagonal of a box of a by b cells, in cells: exact squares of small integers, so the
+// plain square root is as accurate as hypot and several times cheaper.
+inline float cells_diagonal(int a, int b) { return std::sqrt(float(a) * float(a) + float(b) * float(b)); }
 
 struct Box {
   float lo[3], hi[3];

@@ -180,7 +180,7 @@ float ClusterRefiner::body_box_diagonal() const {
     lo[0] = std::min(lo[0], c), hi[0] = std::max(hi[0], c), lo[1] = std::min(lo[1], r), hi[1] = std::max(hi[1], r);
   }
   if (hi[0] < 0) return 0;
-  return grid_.cell() * std::hypot(float(hi[0] - lo[0] + 1), float(hi[1] - lo[1] + 1));
+  return grid_.cell() * cells_diagonal(hi[0] - lo[0] + 1, hi[1] - lo[1] + 1);
 }
 
 void ClusterRefiner::Moments::solve_axis() {

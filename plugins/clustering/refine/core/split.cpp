@@ -72,7 +72,7 @@ std::size_t ClusterRefiner::keep_wide_residue() {
       lo[0] = std::min(lo[0], g.column(cell)), lo[1] = std::min(lo[1], g.row(cell));
       hi[0] = std::max(hi[0], g.column(cell)), hi[1] = std::max(hi[1], g.row(cell));
     }
-    const float width = g.cell() * std::hypot(float(hi[0] - lo[0] + 1), float(hi[1] - lo[1] + 1));
+    const float width = g.cell() * cells_diagonal(hi[0] - lo[0] + 1, hi[1] - lo[1] + 1);
     for (std::uint32_t cell : cells) {
       if (width < config_.residue_min_width) residue_[cell] = 0, label_[cell] = -1;
       else residue_points += g.count(cell);
@@ -147,20 +147,25 @@ void ClusterRefiner::watershed_component(std::span<const std::uint32_t> cells, s
   for (std::size_t k = 0; k < cells.size(); ++k) sorted_cells_[k] = std::uint32_t(height_keys_[k]);
   auto linked = [&](std::size_t a, std::size_t b) { return std::abs(g.zmax(a) - g.zmax(b)) <= config_.max_step; };
   for (std::uint32_t cell : sorted_cells_) {
-    std::int32_t best = -1;
+    // The neighbours already flooded and on the same surface, gathered once for both uses.
+    std::uint32_t touching[8];
+    int touches = 0;
     for (const std::uint32_t n : g.adjacent(cell)) {
-      if (parent_[n] < 0 || !linked(n, cell)) continue;
-      if (best < 0 || g.zmax(n) < g.zmax(std::size_t(best)) || (g.zmax(n) == g.zmax(std::size_t(best)) && std::int32_t(n) < best))
-        best = std::int32_t(n);
+      touching[touches] = n;
+      touches += parent_[n] >= 0 && linked(n, cell);
     }
-    if (best < 0) {
+    if (touches == 0) {
       parent_[cell] = std::int32_t(cell);  // a new peak: the root of its part is its peak
       continue;
     }
-    parent_[cell] = find(best);
-    for (const std::uint32_t n : g.adjacent(cell)) {
-      if (parent_[n] < 0 || !linked(n, cell)) continue;
-      const std::int32_t a = find(std::int32_t(n)), b = find(std::int32_t(cell));
+    std::uint32_t best = touching[0];  // the nearest in height: the lowest of them, ties by id
+    for (int t = 1; t < touches; ++t) {
+      const std::uint32_t n = touching[t];
+      if (g.zmax(n) < g.zmax(best) || (g.zmax(n) == g.zmax(best) && n < best)) best = n;
+    }
+    parent_[cell] = find(std::int32_t(best));
+    for (int t = 0; t < touches; ++t) {
+      const std::int32_t a = find(std::int32_t(touching[t])), b = find(std::int32_t(cell));
       if (a == b) continue;
       const bool a_higher = higher(std::uint32_t(a), std::uint32_t(b));
       const std::int32_t low = a_higher ? b : a, high = a_higher ? a : b;
@@ -181,7 +186,8 @@ void ClusterRefiner::watershed_component(std::span<const std::uint32_t> cells, s
 // The footprint width of each group of cells (group k: cells[begin[k], begin[k + 1])), into
 // widths_: the extent along the principal axis of the cells' centres weighted by their
 // points, plus one cell. Cells, not points: a few times fewer, and 8 cm is finer than any
-// width compared here. The moments are sums of integers, exact in any order.
+// width compared here. The moments are sums of integers, exact in any order. Widths are only
+// compared with split_min_width, and a narrow group gets an upper bound instead.
 void ClusterRefiner::footprint_widths(std::span<const std::uint32_t> cells, std::span<const std::uint32_t> begin) {
   const BevGrid& g = grid_;
   const std::size_t n = begin.size() - 1;
@@ -189,7 +195,19 @@ void ClusterRefiner::footprint_widths(std::span<const std::uint32_t> cells, std:
   for (std::size_t k = 0; k < n; ++k) {
     Moments m;
     const auto group = cells.subspan(begin[k], begin[k + 1] - begin[k]);
-    for (std::uint32_t cell : group) m.add(g.column(cell), g.row(cell), double(g.count(cell)));
+    int lo[2] = {std::numeric_limits<int>::max(), std::numeric_limits<int>::max()}, hi[2] = {-1, -1};
+    for (std::uint32_t cell : group) {
+      m.add(g.column(cell), g.row(cell), double(g.count(cell)));
+      lo[0] = std::min(lo[0], g.column(cell)), lo[1] = std::min(lo[1], g.row(cell));
+      hi[0] = std::max(hi[0], g.column(cell)), hi[1] = std::max(hi[1], g.row(cell));
+    }
+    // No extent exceeds the diagonal of the cells' box, and widths are only compared with
+    // split_min_width: a group whose diagonal is not above it needs no axis.
+    const float bound = g.cell() * (cells_diagonal(hi[0] - lo[0], hi[1] - lo[1]) * 1.00001f + 1.0f);  // rounding
+    if (bound <= config_.split_min_width) {
+      widths_[k] = bound;
+      continue;
+    }
     m.solve_axis();
     for (std::uint32_t cell : group) m.project(g.column(cell), g.row(cell));
     widths_[k] = g.cell() * (m.extent() + 1.0f);
