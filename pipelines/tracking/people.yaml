@@ -5,11 +5,15 @@ description: >
   offline SVM of classification/offline_svm.yaml. The SVM is trained first, on 1,000 labelled
   people and 1,000 background clusters of the first ten minutes (one scan a second); then 600
   scans (one minute at 10 Hz) from minute 12 on, which it never saw, are tracked. trackers.ukf
-  follows every human-size cluster (its `tracks`, scored by `all`) and confirms as people the
-  tracks whose clusters the SVM votes human (its `people`, scored by `people`): the summed
-  log-odds of P(human) must reach person_confirm after person_min_votes votes, and a person is
-  given up only below person_release. The 121 s gap after the training scans ends every track
-  they started, and the scores count only the test scans.
+  follows the human-size clusters the SVM flags human (tracking by detection; its `tracks`,
+  scored by `all`) and confirms as people the tracks whose clusters the SVM votes human (its
+  `people`, scored by `people`): the summed log-odds of P(human) must reach person_confirm
+  after person_min_votes votes, and a person is given up only below person_release. People in
+  a crowd vanish for seconds (hidden, merged, a few points at 17 m): a track coasts for up to
+  4 s (40 scans, 2 m² of position variance), and a person lost for 5 scans or more passes its
+  identity to a new person found within 3 m (plus 0.2 m a second) of where it would be, up to
+  30 s later. The 121 s gap after the training scans ends every track they started, and the
+  scores count only the test scans.
 seed: 42
 execution: {deterministic: true}
 stages:
@@ -51,6 +55,14 @@ stages:
   - name: track
     type: trackers.ukf
     inputs: {clusters: humans.clusters, detections: classify.detections}
+    params:
+      observe: human
+      max_misses: 40
+      max_position_variance: 2.0
+      person_relink_seconds: 30
+      person_relink_distance: 3.0
+      person_relink_spread: 0.2
+      person_relink_misses: 5
   - name: all
     type: eval.tracking
     inputs: {tracks: track.tracks, truth: source.truth}

@@ -63,6 +63,7 @@ trk::RelinkRules relink_rules_from(const Params& p) {
   r.max_gap = p.get<double>("person_relink_seconds");
   r.max_distance = p.get<double>("person_relink_distance");
   r.max_speed = p.get<double>("person_relink_speed");
+  r.spread = p.get<double>("person_relink_spread");
   return r;
 }
 
@@ -176,11 +177,16 @@ class UkfTrackerStage : public Stage {
     c.param<double>("person_max_evidence", d.max_evidence).above(0).unit("log-odds")
         .doc("the summed votes are clamped to [-this, this], so that a long history can still be overturned");
     const trk::RelinkRules r;
+    c.param<std::int64_t>("person_relink_misses", 5).range(1, 1000000).unit("frames")
+        .doc("a live person unobserved for at least this many consecutive frames may pass its identity to a new "
+             "person found where it would be (it then leaves the people output)");
     c.param<double>("person_relink_seconds", r.max_gap).at_least(0).unit("s")
         .doc("a new person within person_relink_distance of where a person lost this long ago would be keeps that "
              "person's id on the people output; 0: never");
     c.param<double>("person_relink_distance", r.max_distance).above(0).unit("m")
         .doc("how far from the lost person's predicted position a new person may appear and still be that person");
+    c.param<double>("person_relink_spread", r.spread).at_least(0).unit("m/s")
+        .doc("person_relink_distance grows by this for each second the lost person has been unseen");
     c.param<double>("person_relink_speed", r.max_speed).at_least(0).unit("m/s")
         .doc("the lost person's last velocity is capped at this for the prediction");
     c.param<double>("person_probability_floor", d.probability_floor).above(0).below(0.5)
@@ -207,6 +213,7 @@ class UkfTrackerStage : public Stage {
       throw ParamError("person_confirm", e.what());
     }
     identities_ = std::make_unique<trk::PersonIdentities>(relink_rules_from(p));
+    relink_misses_ = p.get<std::int64_t>("person_relink_misses");
     min_points_ = std::size_t(p.get<std::int64_t>("min_points"));
     observe_human_ = p.get<std::string>("observe") == "human";
   }
@@ -278,6 +285,7 @@ class UkfTrackerStage : public Stage {
             {"tracks_ended", c.tracks_ended},
             {"ended_by_variance", c.ended_by_variance},
             {"ended_by_misses", c.ended_by_misses},
+            {"ended_by_takeover", c.ended_by_takeover},
             {"live_at_end", tracker_->tracks().size()},
             {"max_live", c.max_live},
             {"mean_live", c.frames ? double(c.live_sum) / double(c.frames) : 0.0},
@@ -339,26 +347,35 @@ class UkfTrackerStage : public Stage {
     all.header = people.header = header;
     // The ended first: a person found again this frame may take over a lost one's id.
     all.ended.reserve(ended.size());
-    for (const trk::Track& t : ended) {
-      all.ended.push_back(history_of(t));
-      if (people_->state(t.id).ever_person) end_person(people, all.ended.back(), t);
-      people_->forget(t.id);
-    }
-    all.tracks.reserve(tracker_->tracks().size());
-    for (const trk::Track& t : tracker_->tracks()) all.tracks.push_back({t.id, to_point(t.history.back()), t.age, t.misses, t.hits});
-    // Identities first, then the output: a person found again this frame supersedes the
-    // coasting track it continues, which must then not appear too.
-    person_ids_.clear();
+    for (const trk::Track& t : ended) end_outputs(all, people, t);
+    // Identities next: a person found again supersedes the lost track it continues, which
+    // then ends at once (it followed nobody for a while, and must not come back as a
+    // second track of the same person).
     for (const trk::Track& t : tracker_->tracks())
-      person_ids_.push_back(people_->is_person(t.id) && !identities_->superseded(t.id)
-                                ? identities_->identity(t.id, last_seen_of(t), t.misses > 0)
-                                : -1);
-    for (std::size_t k = 0; k < all.tracks.size(); ++k) {
-      if (person_ids_[k] < 0 || identities_->superseded(all.tracks[k].id)) continue;
-      people.tracks.push_back(all.tracks[k]);
-      people.tracks.back().id = person_ids_[k];
+      if (people_->is_person(t.id)) identities_->identity(t.id, last_seen_of(t), lost_sight_of(t));
+    taken_over_.clear();
+    for (const trk::Track& t : tracker_->tracks())
+      if (identities_->superseded(t.id)) taken_over_.push_back(t.id);
+    for (const std::int64_t id : taken_over_)
+      if (const auto t = tracker_->end_track(id)) end_outputs(all, people, *t);
+    all.tracks.reserve(tracker_->tracks().size());
+    for (const trk::Track& t : tracker_->tracks()) {
+      all.tracks.push_back({t.id, to_point(t.history.back()), t.age, t.misses, t.hits});
+      if (!people_->is_person(t.id)) continue;
+      people.tracks.push_back(all.tracks.back());
+      people.tracks.back().id = identities_->identity(t.id, last_seen_of(t), lost_sight_of(t));
     }
   }
+
+  void end_outputs(TrackList& all, TrackList& people, const trk::Track& t) {
+    all.ended.push_back(history_of(t));
+    if (people_->state(t.id).ever_person) end_person(people, all.ended.back(), t);
+    people_->forget(t.id);
+  }
+
+  // Unobserved long enough that a new person found where it would be is more likely it than
+  // the track is: a track that missed a scan or two usually picks its person up again.
+  bool lost_sight_of(const trk::Track& t) const { return std::int64_t(t.misses) >= relink_misses_; }
 
   // A track that was a person ended: on `people` under its person id, which may pass on.
   void end_person(TrackList& people, const TrackHistory& history, const trk::Track& t) {
@@ -394,12 +411,13 @@ class UkfTrackerStage : public Stage {
   std::unique_ptr<trk::MultiTargetTracker> tracker_;
   std::unique_ptr<trk::PersonEvidence> people_;
   std::unique_ptr<trk::PersonIdentities> identities_;
-  std::vector<std::int64_t> person_ids_;  // per live track this frame; -1: not on the people output
+  std::vector<std::int64_t> taken_over_;  // live tracks superseded this frame
   std::optional<FrameHeader> last_header_;  // of the last frame, for the end-of-stream lists
   std::uint64_t person_votes_ = 0, unvoted_ = 0, people_confirmed_ = 0, people_released_ = 0;
   std::uint64_t flushed_ = 0, flushed_people_ = 0;
   const Logger* log_ = nullptr;
   std::size_t min_points_ = 1;
+  std::int64_t relink_misses_ = 5;
   bool observe_human_ = false;
   std::uint64_t warnings_ = 0;
   std::vector<trk::Observation> observations_;

@@ -65,6 +65,15 @@ MultiTargetTracker::MultiTargetTracker(TrackerConfig config) : config_(std::move
                                                             : config_.initial_covariance;
 }
 
+std::optional<Track> MultiTargetTracker::end_track(std::int64_t id) {
+  const auto it = std::find_if(tracks_.begin(), tracks_.end(), [&](const Track& t) { return t.id == id; });
+  if (it == tracks_.end()) return std::nullopt;
+  Track ended = std::move(*it);
+  tracks_.erase(it);  // keeps the others oldest first
+  ++counters_.ended_by_takeover, ++counters_.tracks_ended;
+  return ended;
+}
+
 void MultiTargetTracker::reset() {
   tracks_.clear();
   birth_.clear();

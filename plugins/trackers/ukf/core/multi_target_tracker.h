@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <span>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -91,6 +92,7 @@ struct TrackerCounters {
   std::uint64_t tracks_ended = 0;
   std::uint64_t ended_by_variance = 0;
   std::uint64_t ended_by_misses = 0;
+  std::uint64_t ended_by_takeover = 0;  // end_track: another track took over
   std::uint64_t covariance_repairs = 0;
   std::uint64_t live_sum = 0;  // live tracks summed over accepted frames
   std::uint64_t max_live = 0;
@@ -108,6 +110,9 @@ class MultiTargetTracker {
   const TrackerConfig& config() const { return config_; }
   double gate() const { return gate_; }
   std::size_t candidates() const { return birth_.candidates(); }
+  // Deletes live track `id` now (another track took over what it followed) and returns it with
+  // its history; nothing when there is no such track. Counted as ended_by_takeover.
+  std::optional<Track> end_track(std::int64_t id);
   // Back to the start of a sequence: no tracks, no candidates, ids from 1, no last stamp.
   // The counters are kept (they describe the whole run).
   void reset();

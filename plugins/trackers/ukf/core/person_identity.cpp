@@ -11,6 +11,7 @@ std::vector<RelinkRules::Problem> RelinkRules::problems() const {
   if (!(max_gap >= 0)) out.push_back({"person_relink_seconds", "must be >= 0"});
   if (!(max_distance > 0)) out.push_back({"person_relink_distance", "must be > 0"});
   if (!(max_speed >= 0)) out.push_back({"person_relink_speed", "must be >= 0"});
+  if (!(spread >= 0)) out.push_back({"person_relink_spread", "must be >= 0"});
   return out;
 }
 
@@ -25,8 +26,10 @@ bool PersonIdentities::predicts(const LastSeen& lost, const LastSeen& now, doubl
   if (dt < 0 || dt > rules_.max_gap) return false;
   const double speed = std::hypot(lost.vx, lost.vy);
   const double scale = speed > rules_.max_speed ? rules_.max_speed / speed : 1.0;
-  distance = std::hypot(now.x - (lost.x + scale * lost.vx * dt), now.y - (lost.y + scale * lost.vy * dt));
-  return distance <= rules_.max_distance;
+  // Scaled to the distance allowed now, so that candidates lost for different times compare.
+  const double allowed = rules_.max_distance + rules_.spread * dt;
+  distance = std::hypot(now.x - (lost.x + scale * lost.vx * dt), now.y - (lost.y + scale * lost.vy * dt)) / allowed;
+  return distance <= 1.0;
 }
 
 std::int64_t PersonIdentities::identity(std::int64_t track, const LastSeen& seen, bool coasting) {
@@ -36,7 +39,7 @@ std::int64_t PersonIdentities::identity(std::int64_t track, const LastSeen& seen
   }
   // Identities lost too long ago are gone for good.
   std::erase_if(lost_, [&](const Lost& l) { return seen.stamp - l.at.stamp > rules_.max_gap; });
-  double best_distance = rules_.max_distance, d = 0;
+  double best_distance = 1.0, d = 0;  // as a share of the distance allowed
   std::size_t best_lost = lost_.size();
   for (std::size_t k = 0; k < lost_.size(); ++k)
     if (predicts(lost_[k].at, seen, d) && d <= best_distance) best_lost = k, best_distance = d;

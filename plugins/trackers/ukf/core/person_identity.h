@@ -4,7 +4,8 @@
 // for a second with someone else's cluster) and picked up again by a new track keeps the
 // identity it had, when the new person appears within `max_distance` of where the lost one
 // would be by now (its last observed position moved on at its last velocity, capped at
-// `max_speed`), at most `max_gap` seconds after it was last seen. The lost one may have
+// `max_speed`), at most `max_gap` seconds after it was last seen; the longer it has been
+// lost, the less sure that position, so the distance allowed grows by `spread` a second. The lost one may have
 // ended, or still be coasting unobserved: then it is superseded, and leaves the people
 // output. Nearest first; each identity is taken at most once. Framework-free.
 
@@ -19,6 +20,7 @@ struct RelinkRules {
   double max_gap = 0.0;       // s since the lost person was last observed; 0 (the default): never relink
   double max_distance = 1.0;  // m from where it would be now
   double max_speed = 2.0;     // m/s: its velocity is capped at this for the prediction
+  double spread = 0.0;        // m/s: max_distance grows by this for each second it has been lost
 
   struct Problem {
     std::string field, message;

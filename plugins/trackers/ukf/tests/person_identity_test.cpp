@@ -60,6 +60,24 @@ TEST(PersonIdentities, ACoastingPersonIsSupersededByTheNewTrackThatFoundIt) {
   EXPECT_EQ(ids.identity(4, {1.1, 5.1, 5, 0, 0}, false), 4);
 }
 
+TEST(PersonIdentities, TheDistanceAllowedGrowsWithTheTimeLost) {
+  // 1 m, plus 0.5 m for each second lost.
+  PersonIdentities ids(RelinkRules{10.0, 1.0, 2.0, 0.5});
+  ids.identity(1, {0, 0, 0, 0, 0}, false);
+  ids.lost(1, {0, 0, 0, 0, 0});
+  EXPECT_EQ(ids.identity(2, {0.5, 1.5, 0, 0, 0}, false), 2);  // 1.5 m after 0.5 s: 1.25 allowed
+  EXPECT_EQ(ids.identity(3, {4.0, 2.9, 0, 0, 0}, false), 1);  // 2.9 m after 4 s: 3 allowed
+  // Of two lost people, the one nearer for the distance allowed is taken: here the one lost
+  // longer (4 m of 5 allowed) over the one lost a moment ago (1.05 of 1.1).
+  PersonIdentities two(RelinkRules{10.0, 1.0, 2.0, 0.5});
+  two.identity(1, {0, 0, 0, 0, 0}, false);
+  two.lost(1, {0, 0, 0, 0, 0});
+  two.identity(2, {7.8, 0, 5.05, 0, 0}, false);
+  two.lost(2, {7.8, 0, 5.05, 0, 0});
+  EXPECT_EQ(two.identity(3, {8.0, 0, 4.0, 0, 0}, false), 1);
+  EXPECT_FALSE((RelinkRules{1, 1, 2, -0.1}.problems().empty()));
+}
+
 TEST(PersonIdentities, ZeroSecondsNeverRelinksAndBadRulesAreRefused) {
   PersonIdentities ids(RelinkRules{0.0, 1.0, 2.0});
   ids.identity(1, {0, 0, 0, 0, 0}, false);

@@ -284,6 +284,54 @@ TEST(UkfTrackerStage, APersonDeletedMidStreamEndsOnThePeopleOutputToo) {
   EXPECT_TRUE(h.output<TrackList>("tracks")->ended.empty());
 }
 
+// A person seen for a second, then lost for five scans; a new person 1.5 m away (beyond the
+// tracker's gate, within the relink distance) is confirmed two scans later.
+struct TakeOver {
+  std::shared_ptr<const TrackList> all, people;
+  nlohmann::json metrics;
+};
+TakeOver lose_and_find(int relink_misses) {
+  StageHarness h("{type: trackers.ukf, params: {birth_hits: 1, filter: kalman, observation: cartesian, "
+                 "max_misses: 50, max_position_variance: 100, person_relink_seconds: 5, person_relink_distance: 2, "
+                 "person_relink_misses: " + std::to_string(relink_misses) + "}}");
+  TakeOver r;
+  for (int k = 0; k < 20; ++k) {
+    std::vector<std::array<float, 3>> centres;
+    if (k < 10) centres.push_back({3, 0, 0});       // the person, then gone
+    if (k >= 15) centres.push_back({4.5f, 0, 0});  // the newcomer
+    auto list = clusters(std::uint64_t(k), 0.1 * k, {}, true, centres);
+    h.push("clusters", list);
+    h.push("detections", verdicts(list, std::vector<float>(centres.size(), 0.95f)));
+    h.run();
+    r.all = h.output<TrackList>("tracks"), r.people = h.output<TrackList>("people");
+    if (k == 17) break;  // the newcomer's third vote: confirmed
+  }
+  r.metrics = h.metrics()["stage"];
+  return r;
+}
+
+TEST(UkfTrackerStage, APersonLostLongEnoughIsTakenOverAndEndsAtOnce) {
+  const TakeOver r = lose_and_find(5);  // track 1 has missed 8 scans
+  EXPECT_EQ(ids_of(r.all->tracks), std::vector<std::int64_t>{2});
+  ASSERT_EQ(r.all->ended.size(), 1u);
+  EXPECT_EQ(r.all->ended[0].id, 1);
+  // Track 2 carries person 1 on; track 1's history ends there under the identity it gave away.
+  EXPECT_EQ(ids_of(r.people->tracks), std::vector<std::int64_t>{1});
+  ASSERT_EQ(r.people->ended.size(), 1u);
+  EXPECT_EQ(r.people->ended[0].id, 1);
+  EXPECT_EQ(r.metrics["people_relinked"], 1);
+  EXPECT_EQ(r.metrics["ended_by_takeover"], 1);
+}
+
+TEST(UkfTrackerStage, APersonMissingFewerScansThanRelinkMissesKeepsItsTrack) {
+  const TakeOver r = lose_and_find(10);  // 8 missed scans are not 10
+  EXPECT_EQ(ids_of(r.all->tracks), (std::vector<std::int64_t>{1, 2}));
+  EXPECT_TRUE(r.all->ended.empty());
+  EXPECT_EQ(ids_of(r.people->tracks), (std::vector<std::int64_t>{1, 2}));
+  EXPECT_EQ(r.metrics["people_relinked"], 0);
+  EXPECT_EQ(r.metrics["ended_by_takeover"], 0);
+}
+
 TEST(UkfTrackerStage, DetectionsOfAnotherClusterListAreAnError) {
   StageHarness h("{type: trackers.ukf}");
   auto one = clusters(1, 0.0, {}, true, {{3, 0, 0}});
