@@ -22,6 +22,8 @@ tx::NegativeRules static_tests_from(const Params& p) {
   r.min_duration = p.get<double>("min_duration");
   r.min_entries = std::size_t(p.get<std::int64_t>("min_entries"));
   r.max_spread = p.get<double>("max_spread");
+  r.still_lifetime = p.get<double>("still_lifetime");
+  r.still_radius = p.get<double>("still_radius");
   return r;
 }
 
@@ -89,6 +91,15 @@ void NegativeExpertStage::declare(Contract& c) {
       .unit("m")
       .doc("every judged position lies within this of their mean: the paper's premise that a person is never "
            "completely still, as a test (0: none, eq. 13 alone)");
+  c.param<double>("still_lifetime", d.still_lifetime)
+      .at_least(0)
+      .unit("s")
+      .doc("a negative only from a track observed for at least this long since it was born, every position of "
+           "which lay within still_radius of the first (0: no such rule, the paper)");
+  c.param<double>("still_radius", d.still_radius)
+      .above(0)
+      .unit("m")
+      .doc("how far from where it was born a track may ever have been and still count as still since birth");
 }
 
 template <>
@@ -98,7 +109,8 @@ void PositiveExpertStage::validate(const Params& p, std::vector<ParamIssue>& iss
 
 template <>
 void NegativeExpertStage::validate(const Params& p, std::vector<ParamIssue>& issues) {
-  if (auto problem = static_tests_from(p).problem()) issues.push_back({"min_entries", *problem});
+  if (auto problem = static_tests_from(p).problem())
+    issues.push_back({problem->starts_with("still") ? "still_radius" : "min_entries", *problem});
 }
 
 template <ExpertKind K>
@@ -110,7 +122,8 @@ void TrajectoryExpertStage<K>::open(StageContext& ctx, const Params& p) {
     rules = static_tests_from(p);
   try {
     expert_.emplace(rules, std::size_t(p.get<std::int64_t>("max_entries")),
-                    std::size_t(p.get<std::int64_t>("max_track_samples")));
+                    tx::SampleLimits{std::size_t(p.get<std::int64_t>("max_track_samples")),
+                                     p.get<double>("min_sample_interval")});
   } catch (const std::invalid_argument& e) {
     throw ParamError("max_entries", e.what());
   }

@@ -11,6 +11,11 @@ void declare_max_track_samples(Contract& c) {
       .at_least(0)
       .doc("samples one track gives in all (0: no limit). A still object watched for minutes otherwise gives "
            "thousands of near-copies of one cluster, and one round's quota comes from one object");
+  c.param<double>("min_sample_interval", 0.0)
+      .at_least(0)
+      .unit("s")
+      .doc("at least this long between two samples of one track (0: every accepted cluster), so that a still "
+           "track gives samples of different moments rather than near-copies of consecutive scans");
 }
 
 void declare_max_entries(Contract& c) {
@@ -172,7 +177,9 @@ nlohmann::json counters_json(const tx::ExpertCounters& c) {
           {"trajectories_accepted", c.trajectories_accepted},
           {"judgements", c.judgements},
           {"accepted_judgements", c.accepted_judgements},
-          {"failed", {{"path", c.failed_path}, {"speed", c.failed_speed}, {"variance", c.failed_variance}, {"spread", c.failed_spread}}},
+          {"failed", {{"path", c.failed_path}, {"speed", c.failed_speed}, {"variance", c.failed_variance}, {"spread", c.failed_spread},
+                      {"moved_since_birth", c.failed_moved_since_birth}, {"too_young", c.failed_too_young}}},
+          {"spaced_out", c.spaced_out},
           {"samples", c.samples},
           {"dropped_entries", c.dropped_entries}};
 }

@@ -7,9 +7,10 @@
 
 namespace pnlidar::trajectory_experts {
 
-TrajectoryExpert::TrajectoryExpert(Rules rules, std::size_t max_entries, std::size_t max_track_samples)
-    : rules_(std::move(rules)), max_entries_(max_entries), max_track_samples_(max_track_samples) {
+TrajectoryExpert::TrajectoryExpert(Rules rules, std::size_t max_entries, SampleLimits limits)
+    : rules_(std::move(rules)), max_entries_(max_entries), limits_(limits) {
   if (max_entries_ < 2) throw std::invalid_argument("max_entries must be at least 2");
+  if (!(limits_.min_interval >= 0)) throw std::invalid_argument("min_sample_interval must be >= 0");
   const auto problem = std::visit([](const auto& r) { return r.problem(); }, rules_);
   if (problem) throw std::invalid_argument(*problem);
 }
@@ -44,6 +45,7 @@ void TrajectoryExpert::track(std::int64_t id, const TrackEntry* entry, std::span
   TrackEntry e = *entry;
   e.emitted = false;
   if (t.ring.push(e, row)) ++counters_.dropped_entries;
+  t.life.add(e);
   t.ever_human = t.ever_human || e.human;
   t.added = true;
 }
@@ -64,12 +66,16 @@ void TrajectoryExpert::end_frame() {
 }
 
 void TrajectoryExpert::judge(std::int64_t id, Track& t) {
-  const Verdict v = std::visit(
+  Verdict v = std::visit(
       [&](const auto& r) {
-        if constexpr (std::is_same_v<std::decay_t<decltype(r)>, PositiveRules>)
+        if constexpr (std::is_same_v<std::decay_t<decltype(r)>, PositiveRules>) {
           return judge_positive(t.ring, t.ever_human, r);
-        else
-          return judge_negative(t.ring, r);
+        } else {
+          Verdict n = judge_negative(t.ring, r);
+          if (n.judged) n.failures |= still_since_birth_failures(t.life, r);
+          n.accepted = n.judged && n.failures == 0;
+          return n;
+        }
       },
       rules_);
   t.accepted_now = v.accepted;
@@ -82,14 +88,21 @@ void TrajectoryExpert::judge(std::int64_t id, Track& t) {
   counters_.failed_variance += (v.failures & kVariance) != 0;
   counters_.failed_spread += (v.failures & kSpread) != 0;
   counters_.failed_never_human += (v.failures & kNeverHuman) != 0;
+  counters_.failed_moved_since_birth += (v.failures & kMovedSinceBirth) != 0;
+  counters_.failed_too_young += (v.failures & kTooYoung) != 0;
   if (!v.accepted) return;
   ++counters_.accepted_judgements;
   if (!t.accepted_once) ++counters_.trajectories_accepted;
   t.accepted_once = true;
   const std::size_t end = v.stats.first + v.stats.entries;
   for (std::size_t i = v.stats.first; i < end; ++i) {
-    if (max_track_samples_ != 0 && t.samples >= max_track_samples_) break;
+    if (limits_.max_track_samples != 0 && t.samples >= limits_.max_track_samples) break;
     const TrackEntry& e = t.ring[i];
+    // A microsecond of slack: stamps of a 10 Hz scan are sums of 0.1 s and carry rounding.
+    if (limits_.min_interval > 0 && t.samples > 0 && !e.emitted && e.stamp + 1e-6 < t.last_sample_stamp + limits_.min_interval) {
+      ++counters_.spaced_out;
+      continue;
+    }
     const bool take = std::visit(
         [&](const auto& r) {
           if constexpr (std::is_same_v<std::decay_t<decltype(r)>, PositiveRules>)
@@ -106,6 +119,7 @@ void TrajectoryExpert::emit(std::int64_t id, Track& t, std::size_t i) {
   TrackEntry& e = t.ring[i];
   e.emitted = true;
   ++t.samples;
+  t.last_sample_stamp = e.stamp;
   samples_.push_back({id, e.sequence, e.cluster});
   const auto row = t.ring.row(i);
   sample_rows_.insert(sample_rows_.end(), row.begin(), row.end());

@@ -22,6 +22,13 @@ struct ExpertSample {
   std::int32_t cluster = -1;
 };
 
+// How a track's samples are rationed: a still track gives a near-copy of one cluster every
+// scan for as long as it lasts, and one round's quota would come from one object.
+struct SampleLimits {
+  std::size_t max_track_samples = 0;  // samples one track id gives in all (0: no limit)
+  double min_interval = 0;            // s between two samples of one track (0: none)
+};
+
 struct ExpertCounters {
   std::uint64_t tracks = 0;                 // track ids buffered
   std::uint64_t trajectories_judged = 0;    // tracks judged at least once
@@ -29,6 +36,8 @@ struct ExpertCounters {
   std::uint64_t judgements = 0, accepted_judgements = 0;
   // Judgements that failed each test (one judgement may fail several).
   std::uint64_t failed_path = 0, failed_speed = 0, failed_variance = 0, failed_spread = 0, failed_never_human = 0;
+  std::uint64_t failed_moved_since_birth = 0, failed_too_young = 0;
+  std::uint64_t spaced_out = 0;  // entries of accepted stretches skipped by min_interval
   std::uint64_t samples = 0;
   std::uint64_t dropped_entries = 0;  // oldest entries dropped by the max_entries cap
 };
@@ -37,8 +46,7 @@ class TrajectoryExpert {
  public:
   using Rules = std::variant<PositiveRules, NegativeRules>;
 
-  // `max_track_samples`: samples one track id gives in all (0: no limit).
-  TrajectoryExpert(Rules rules, std::size_t max_entries, std::size_t max_track_samples = 0);
+  TrajectoryExpert(Rules rules, std::size_t max_entries, SampleLimits limits = {});
 
   // Starts a frame whose feature rows have `dimension` floats (0: no rows are kept).
   void begin_frame(std::uint32_t dimension);
@@ -66,11 +74,13 @@ class TrajectoryExpert {
  private:
   struct Track {
     EntryRing ring;
+    TrackLife life;           // since its birth, over every entry
     bool ever_human = false;  // some entry, kept or dropped, was classified human
     bool judged = false, accepted_once = false, accepted_now = false;
     bool added = false, ended = false;
     std::uint64_t seen_frame = 0;
     std::size_t samples = 0;
+    double last_sample_stamp = 0;
   };
 
   void judge(std::int64_t id, Track& t);
@@ -78,7 +88,7 @@ class TrajectoryExpert {
 
   Rules rules_;
   std::size_t max_entries_;
-  std::size_t max_track_samples_;
+  SampleLimits limits_;
   std::uint32_t dimension_ = 0;
   std::uint64_t frame_ = 0;
   std::map<std::int64_t, Track> tracks_;  // ordered: samples come out in a fixed order

@@ -40,7 +40,22 @@ std::optional<std::string> PositiveRules::problem() const {
 
 std::optional<std::string> NegativeRules::problem() const {
   if (min_entries < 2) return "min_entries must be at least 2: a path needs two entries";
+  if (still_lifetime > 0 && !(still_radius > 0)) return "still_radius must be above 0 when still_lifetime is set";
   return std::nullopt;
+}
+
+void TrackLife::add(const TrackEntry& e) {
+  if (!started) born_stamp = e.stamp, born_x = e.x, born_y = e.y, started = true;
+  last_stamp = e.stamp;
+  farthest = std::max(farthest, std::hypot(e.x - born_x, e.y - born_y));
+}
+
+std::uint32_t still_since_birth_failures(const TrackLife& life, const NegativeRules& rules) {
+  if (!(rules.still_lifetime > 0)) return 0;
+  std::uint32_t failures = 0;
+  if (life.observed() < rules.still_lifetime) failures |= kTooYoung;
+  if (life.farthest > rules.still_radius) failures |= kMovedSinceBirth;
+  return failures;
 }
 
 Verdict judge_positive(const EntryRing& ring, bool ever_human, const PositiveRules& rules) {

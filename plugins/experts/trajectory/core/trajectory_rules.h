@@ -33,6 +33,8 @@ enum Failure : std::uint32_t {
   kVariance = 1u << 3,     // mean variance above its bound
   kNeverHuman = 1u << 4,   // P-expert: no cluster of the track was classified human
   kSpread = 1u << 5,       // N-expert: an entry farther from the mean position than max_spread
+  kMovedSinceBirth = 1u << 6,  // N-expert: the track has been farther than still_radius from where it was born
+  kTooYoung = 1u << 7,     // N-expert: observed for less than still_lifetime since it was born
 };
 
 struct Verdict {
@@ -70,9 +72,29 @@ struct NegativeRules {
   // *completely* still, so over the window every position stays within max_spread of the
   // mean. 0: no such bound (eq. 13 alone).
   double max_spread = 0;
+  // Still since birth: a negative only from a track observed for at least still_lifetime
+  // since it was born, every position of which lay within still_radius of the first. A person
+  // who walked in and stopped, or who shifts their weight now and then, never qualifies;
+  // furniture does. 0: no such rule (the paper).
+  double still_lifetime = 0;  // s
+  double still_radius = 0.1;  // m
 
   std::optional<std::string> problem() const;
 };
+
+// What a track has done since it was born, over every entry it ever had (the ring keeps only
+// the latest): the N-expert's still-since-birth rule reads it.
+struct TrackLife {
+  double born_stamp = 0, born_x = 0, born_y = 0;
+  double last_stamp = 0;
+  double farthest = 0;  // m: the largest distance of an entry from the first
+  bool started = false;
+  void add(const TrackEntry& e);
+  double observed() const { return last_stamp - born_stamp; }
+};
+
+// The still-since-birth rule's failures for a track (0: it passes, or the rule is off).
+std::uint32_t still_since_birth_failures(const TrackLife& life, const NegativeRules& rules);
 
 // `ever_human`: some entry of the track, buffered now or dropped, was classified human.
 Verdict judge_positive(const EntryRing& ring, bool ever_human, const PositiveRules& rules);

@@ -206,7 +206,7 @@ TEST(NegativeExpert, APersonSwayingThreeCentimetresIsStaticByEq13ButNotByTheTota
 }
 
 TEST(NegativeExpert, ATrackGivesAtMostMaxTrackSamples) {
-  TrajectoryExpert x(NegativeRules{}, 600, 40);
+  TrajectoryExpert x(NegativeRules{}, 600, SampleLimits{40, 0});
   std::vector<Emitted> all;
   for (std::size_t k = 0; k < 100; ++k) {
     const auto out = step(x, k, {{4, testing::swaying_entry(k, 0.001)}, {5, testing::swaying_entry(k, 0.001)}});
@@ -217,6 +217,45 @@ TEST(NegativeExpert, ATrackGivesAtMostMaxTrackSamples) {
   EXPECT_EQ(per_track, (std::map<std::int64_t, std::size_t>{{4, 40}, {5, 40}}));  // 100 each without the cap
   // The window's 31 clusters first, then one a frame: frames 0-39.
   EXPECT_EQ(*sequences(all).rbegin(), 39u);
+}
+
+TEST(NegativeExpert, StillSinceBirthWaitsForTheLifetimeAndRefusesATrackThatEverMoved) {
+  NegativeRules rules;
+  rules.still_lifetime = 5.0, rules.still_radius = 0.1;
+  // Furniture: still from its first scan. Its first samples come once it has been watched 5 s.
+  TrajectoryExpert still(rules, 600);
+  std::vector<Emitted> all;
+  for (std::size_t k = 0; k < 80; ++k) {
+    const auto out = step(still, k, {{4, testing::swaying_entry(k, 0.001)}});
+    all.insert(all.end(), out.begin(), out.end());
+  }
+  ASSERT_FALSE(all.empty());
+  EXPECT_EQ(all.front().frame, 50u);   // 5.0 s after its birth at frame 0
+  EXPECT_EQ(all.size(), 80u - 50u + 31u - 1u);  // the window of 31 at frame 50, then one a frame
+  EXPECT_GT(still.counters().failed_too_young, 0u);
+  // A person who walked in and stopped: eq. 13 accepts its standing, the rule never does.
+  TrajectoryExpert walked_in(rules, 600);
+  for (std::size_t k = 0; k < 150; ++k) {
+    TrackEntry e = k < 20 ? walking_entry(k, 1.0, 0.0, 0.004, true) : testing::swaying_entry(k, 0.001);
+    if (k >= 20) e.x = 2.0 + (k % 2 ? 0.001 : 0.0), e.y = 0;  // stands where its walk ended
+    EXPECT_TRUE(step(walked_in, k, {{5, e}}).empty()) << "frame " << k;
+  }
+  EXPECT_GT(walked_in.counters().failed_moved_since_birth, 0u);
+  EXPECT_EQ(walked_in.counters().accepted_judgements, 0u);
+}
+
+TEST(NegativeExpert, MinSampleIntervalSpacesATracksSamples) {
+  TrajectoryExpert x(NegativeRules{}, 600, SampleLimits{0, 1.0});
+  std::vector<Emitted> all;
+  for (std::size_t k = 0; k < 100; ++k) {
+    const auto out = step(x, k, {{4, testing::swaying_entry(k, 0.001)}});
+    all.insert(all.end(), out.begin(), out.end());
+  }
+  // One cluster a second (every 10th scan), from the first judged window at frame 30 on.
+  const std::set<std::uint64_t> got = sequences(all);
+  EXPECT_EQ(got, (std::set<std::uint64_t>{0, 10, 20, 30, 40, 50, 60, 70, 80, 90}));
+  EXPECT_GT(x.counters().spaced_out, 0u);
+  EXPECT_THROW(TrajectoryExpert(NegativeRules{}, 600, SampleLimits{0, -1.0}), std::invalid_argument);
 }
 
 TEST(TrajectoryExpert, RefuseBrokenRules) {
