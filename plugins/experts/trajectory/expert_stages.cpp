@@ -24,6 +24,7 @@ tx::NegativeRules static_tests_from(const Params& p) {
   r.max_spread = p.get<double>("max_spread");
   r.still_lifetime = p.get<double>("still_lifetime");
   r.still_radius = p.get<double>("still_radius");
+  r.require_human = p.get<bool>("require_human");
   return r;
 }
 
@@ -100,6 +101,9 @@ void NegativeExpertStage::declare(Contract& c) {
       .above(0)
       .unit("m")
       .doc("how far from where it was born a track may ever have been and still count as still since birth");
+  c.param<bool>("require_human", d.require_human)
+      .doc("only the clusters classified human become negatives (the paper: false positives corrected); false: "
+           "every cluster of an accepted track, what is already right too");
 }
 
 template <>

@@ -108,7 +108,7 @@ void TrajectoryExpert::judge(std::int64_t id, Track& t) {
           if constexpr (std::is_same_v<std::decay_t<decltype(r)>, PositiveRules>)
             return positive_sample(e, r);
           else
-            return negative_sample(e);
+            return negative_sample(e, r);
         },
         rules_);
     if (take) emit(id, t, i);

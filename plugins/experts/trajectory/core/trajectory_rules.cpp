@@ -114,6 +114,8 @@ bool positive_sample(const TrackEntry& e, const PositiveRules& rules) {
   return !rules.per_cluster_variance || e.variance() <= rules.max_variance;
 }
 
-bool negative_sample(const TrackEntry& e) { return !e.emitted && e.human; }
+bool negative_sample(const TrackEntry& e, const NegativeRules& rules) {
+  return !e.emitted && (e.human || !rules.require_human);
+}
 
 }  // namespace pnlidar::trajectory_experts

@@ -78,6 +78,10 @@ struct NegativeRules {
   // furniture does. 0: no such rule (the paper).
   double still_lifetime = 0;  // s
   double still_radius = 0.1;  // m
+  // Only the clusters the classifier called human become negatives (true, the paper: the
+  // expert corrects false positives); false: every cluster of an accepted track, so that what
+  // is already right is learnt too (diverse negatives, as the P-expert's require_human false).
+  bool require_human = true;
 
   std::optional<std::string> problem() const;
 };
@@ -102,6 +106,6 @@ Verdict judge_negative(const EntryRing& ring, const NegativeRules& rules);
 
 // The entries of an accepted window that the expert turns into samples (not yet emitted).
 bool positive_sample(const TrackEntry& e, const PositiveRules& rules);
-bool negative_sample(const TrackEntry& e);
+bool negative_sample(const TrackEntry& e, const NegativeRules& rules);
 
 }  // namespace pnlidar::trajectory_experts

@@ -195,12 +195,17 @@ TEST(NegativeRules, ASpreadBoundRefusesAPersonWhoIsNotCompletelyStill) {
   EXPECT_TRUE(judge_negative(ring_of(swaying(31, 0.001)), rules).accepted);  // a still object
 }
 
-TEST(NegativeRules, TakeOnlyClustersClassifiedHuman) {
+TEST(NegativeRules, TakeOnlyClustersClassifiedHumanUnlessToldOtherwise) {
+  const NegativeRules paper;
   TrackEntry e = testing::swaying_entry(0, 0, true);
-  EXPECT_TRUE(negative_sample(e));
+  EXPECT_TRUE(negative_sample(e, paper));
   e.emitted = true;
-  EXPECT_FALSE(negative_sample(e));
-  EXPECT_FALSE(negative_sample(testing::swaying_entry(0, 0, false)));
+  EXPECT_FALSE(negative_sample(e, paper));
+  EXPECT_FALSE(negative_sample(testing::swaying_entry(0, 0, false), paper));
+  NegativeRules every;
+  every.require_human = false;
+  EXPECT_TRUE(negative_sample(testing::swaying_entry(0, 0, false), every));
+  EXPECT_FALSE(negative_sample(e, every));  // given out already
   NegativeRules r;
   r.min_entries = 1;
   EXPECT_TRUE(r.problem().has_value());
