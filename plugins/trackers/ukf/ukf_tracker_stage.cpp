@@ -179,7 +179,7 @@ class UkfTrackerStage : public Stage {
     const trk::RelinkRules r;
     c.param<std::int64_t>("person_relink_misses", 5).range(1, 1000000).unit("frames")
         .doc("a live person unobserved for at least this many consecutive frames may pass its identity to a new "
-             "person found where it would be (it then leaves the people output)");
+             "person found where it would be (the track then ends)");
     c.param<double>("person_relink_seconds", r.max_gap).at_least(0).unit("s")
         .doc("a new person within person_relink_distance of where a person lost this long ago would be keeps that "
              "person's id on the people output; 0: never");
