@@ -1,8 +1,9 @@
 schema: pnlidar.pipeline/v1
 name: tracking-people
 description: >
-  People tracks (issue 12): the paper's detector and tracker on the stationary atrium, with the
-  offline SVM of classification/offline_svm.yaml. The SVM is trained first, on 1,000 labelled
+  People tracks (issue 12): the paper's detector and UKF tracker on the stationary atrium, with
+  the offline SVM of classification/offline_svm.yaml, tracking by detection and keeping
+  identities through gaps. The SVM is trained first, on 1,000 labelled
   people and 1,000 background clusters of the first ten minutes (one scan a second); then 600
   scans (one minute at 10 Hz) from minute 12 on, which it never saw, are tracked. trackers.ukf
   follows the human-size clusters the SVM flags human (tracking by detection; its `tracks`,
