@@ -12,20 +12,9 @@
 namespace pnlidar {
 namespace {
 
-// A floor at z = -0.8 and a pole standing on it.
-std::shared_ptr<PointCloud> floor_and_pole() {
-  auto cloud = std::make_shared<PointCloud>();
-  cloud->header.sequence = 9;
-  cloud->header.sensor = "vlp16";
-  for (float x = -8; x <= 8; x += 0.5f)
-    for (float y = -8; y <= 8; y += 0.5f) cloud->points.push_back({x, y, -0.8f, 1.0f, 0.0f, 0, 0});
-  for (float z = -0.7f; z <= 1.0f; z += 0.05f) cloud->points.push_back({3.0f, 1.0f, z, 2.0f, 0.0f, 3, 0});
-  return cloud;
-}
-
 TEST(GroundGpfStage, RemovesTheFloorAndMapsTheRestBackToTheScan) {
   testing::StageHarness h("type: filters.ground_gpf");
-  auto in = floor_and_pole();
+  auto in = testing::floor_and_pole(8, 0.5f);
   h.push("cloud", in);
   h.run();
   auto out = h.output<PointCloud>("cloud");
@@ -44,7 +33,7 @@ TEST(GroundGpfStage, RemovesTheFloorAndMapsTheRestBackToTheScan) {
 TEST(GroundGpfStage, ChainedAfterAnotherFilterStillMapsToTheOriginalScan) {
   testing::StageHarness crop("type: filters.ground_z\nparams: {z_min: -1e9, z_max: 0.5}");
   testing::StageHarness gpf("type: filters.ground_gpf");
-  auto in = floor_and_pole();
+  auto in = testing::floor_and_pole(8, 0.5f);
   crop.push("cloud", in);
   crop.run();
   auto mid = crop.output<PointCloud>("cloud");
@@ -62,7 +51,7 @@ TEST(GroundGpfStage, EmptyAndRinglessCloudsAreFine) {
   h.push("cloud", std::make_shared<PointCloud>());
   ASSERT_NO_THROW(h.run());
   EXPECT_TRUE(h.output<PointCloud>("cloud")->points.empty());
-  auto ringless = floor_and_pole();
+  auto ringless = testing::floor_and_pole(8, 0.5f);
   ringless->has_ring = false;  // GPF does not use rings
   h.push("cloud", ringless);
   ASSERT_NO_THROW(h.run());

@@ -14,22 +14,9 @@
 namespace pnlidar {
 namespace {
 
-// A floor at z = -0.8 (1 cm ripple) and a pole standing on it at 3 m.
-std::shared_ptr<PointCloud> floor_and_pole() {
-  auto cloud = std::make_shared<PointCloud>();
-  cloud->header.sequence = 9;
-  cloud->header.sensor = "vlp16";
-  int k = 0;
-  for (float x = -12; x <= 12; x += 0.25f)
-    for (float y = -12; y <= 12; y += 0.25f)
-      cloud->points.push_back({x, y, -0.8f + 0.01f * float((k++ % 3) - 1), 1.0f, 0.0f, 0, 0});
-  for (float z = -0.7f; z <= 1.0f; z += 0.05f) cloud->points.push_back({3.0f, 1.0f, z, 2.0f, 0.0f, 3, 0});
-  return cloud;
-}
-
 TEST(GroundPatchStage, SplitsTheScanAndMapsBothPartsBackToIt) {
   testing::StageHarness h("type: filters.ground_patch");
-  auto in = floor_and_pole();
+  auto in = testing::floor_and_pole(12, 0.25f, 0.01f);
   h.push("cloud", in);
   h.run();
   auto kept = h.output<PointCloud>("cloud");
@@ -59,7 +46,7 @@ TEST(GroundPatchStage, SplitsTheScanAndMapsBothPartsBackToIt) {
 TEST(GroundPatchStage, ChainedAfterAnotherFilterStillMapsToTheOriginalScan) {
   testing::StageHarness crop("type: filters.ground_z\nparams: {z_min: -1e9, z_max: 0.5}");
   testing::StageHarness patch("type: filters.ground_patch");
-  auto in = floor_and_pole();
+  auto in = testing::floor_and_pole(12, 0.25f, 0.01f);
   crop.push("cloud", in);
   crop.run();
   patch.push("cloud", crop.output<PointCloud>("cloud"));
@@ -83,7 +70,7 @@ TEST(GroundPatchStage, EmptySinglePointRinglessAndNonFiniteClouds) {
   ASSERT_NO_THROW(h.run());
   EXPECT_EQ(h.output<PointCloud>("cloud")->points.size(), 1u);  // one point fixes no plane: kept
 
-  auto ringless = floor_and_pole();
+  auto ringless = testing::floor_and_pole(12, 0.25f, 0.01f);
   ringless->has_ring = false;  // rings are not used
   h.push("cloud", ringless);
   ASSERT_NO_THROW(h.run());
@@ -91,7 +78,7 @@ TEST(GroundPatchStage, EmptySinglePointRinglessAndNonFiniteClouds) {
   EXPECT_GE(h.output<PointCloud>("cloud")->points.size(), 35u);
 
   // Non-finite points go to neither output; the others keep their original indices.
-  auto dirty = floor_and_pole();
+  auto dirty = testing::floor_and_pole(12, 0.25f, 0.01f);
   const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
   dirty->points[0].x = nan;
   dirty->points[5].z = -inf;
