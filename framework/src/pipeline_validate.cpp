@@ -259,8 +259,11 @@ ValidatedPipeline validate_pipeline(PipelineSpec spec, const StageRegistry& regi
       stages.push_back(ValidatedStage{nullptr, st, {}, {}, {}, {}});
       continue;
     }
+    // A stage whose own parameters were refused gets no cross-parameter check: its parameters
+    // are incomplete, and the check would only report the one already refused as missing.
+    const std::size_t before = d.size();
     validate_params(vs, spec, d);
-    run_validate_hook(vs, d);
+    if (d.size() == before) run_validate_hook(vs, d);
     stages.push_back(std::move(vs));
   }
 

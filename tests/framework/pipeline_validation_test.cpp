@@ -134,6 +134,21 @@ TEST(PipelineValidation, ReportsMissingRequiredParametersAndCrossFieldRules) {
   EXPECT_TRUE(has(d, "p.yaml:12:28: stage 'w2' (fixture.window): params.high = 2; must be greater than low"));
 }
 
+TEST(PipelineValidation, ARefusedParameterIsReportedOnceNotAgainByTheCrossFieldCheck) {
+  Diagnostics d = problems(std::string(kHeader) + R"(stages:
+  - name: src
+    type: fixture.counter
+  - name: w
+    type: fixture.window
+    inputs: {in: src.out}
+    params: {low: x, high: 2}
+)");
+  EXPECT_TRUE(has(d, "params.low = x; expected a number (double)")) << d.str();
+  // Without the refused value the cross-field rule cannot run, and says nothing.
+  EXPECT_EQ(d.size(), 1u) << d.str();
+  EXPECT_FALSE(has(d, "parameter check failed")) << d.str();
+}
+
 TEST(PipelineValidation, CatchesAStreamNobodyProduces) {
   Diagnostics d = problems(std::string(kHeader) + R"(stages:
   - name: src
