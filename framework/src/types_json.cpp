@@ -99,6 +99,7 @@ nlohmann::json TrainingSet::to_json() const {
   j["type"] = std::string(kTypeName);
   j["round"] = round;
   j["sequence"] = sequence;
+  j["validation"] = rows_json(validation);
   return j;
 }
 
@@ -106,6 +107,19 @@ nlohmann::json ClassifierModel::to_json() const {
   return {{"type", std::string(kTypeName)}, {"family", std::string(family())}, {"signature", signature},
           {"dimension", dimension}, {"round", round}, {"positives", positives}, {"negatives", negatives},
           {"training", training}};
+}
+
+nlohmann::json ModelVerdict::to_json() const {
+  auto number = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  return {{"type", std::string(kTypeName)},
+          {"round", round},
+          {"accepted", accepted},
+          {"reason", reason},
+          {"score_old", number(score_old)},
+          {"score_new", number(score_new)},
+          {"validation_positives", validation_positives},
+          {"validation_negatives", validation_negatives},
+          {"round_in_use", round_in_use}};
 }
 
 nlohmann::json TrackList::to_json() const {

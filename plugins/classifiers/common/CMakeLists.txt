@@ -10,7 +10,9 @@
 add_library(pnlidar_classifier_core STATIC
   core/feature_scaling.cpp
   core/balance.cpp
-  core/model_file.cpp)
+  core/model_file.cpp
+  core/gate.cpp
+  core/average_precision.cpp)
 add_library(pnlidar::classifier_core ALIAS pnlidar_classifier_core)
 target_include_directories(pnlidar_classifier_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
 target_link_libraries(pnlidar_classifier_core PUBLIC nlohmann_json::nlohmann_json)
@@ -32,7 +34,7 @@ target_include_directories(pnlidar_classifier_testing INTERFACE "${CMAKE_CURRENT
 target_link_libraries(pnlidar_classifier_testing INTERFACE pnlidar::sample_files)  # samples_file.h
 
 if(PNLIDAR_BUILD_TESTS)
-  add_executable(classifier_core_test tests/core_test.cpp tests/model_file_test.cpp)
+  add_executable(classifier_core_test tests/core_test.cpp tests/model_file_test.cpp tests/gate_test.cpp)
   target_link_libraries(classifier_core_test PRIVATE pnlidar_classifier_core pnlidar_classifier_testing GTest::gtest_main)
   gtest_discover_tests(classifier_core_test DISCOVERY_TIMEOUT 60)
 
@@ -45,7 +47,7 @@ if(PNLIDAR_BUILD_TESTS)
   set(PNLIDAR_CLASSIFIER_FIXTURE_DIR "${CMAKE_CURRENT_BINARY_DIR}/fixture" CACHE INTERNAL
       "folder of the classifier fixture plugin")
 
-  add_executable(classifier_stage_test tests/classifier_stage_test.cpp)
+  add_executable(classifier_stage_test tests/classifier_stage_test.cpp tests/classifier_gate_test.cpp)
   target_link_libraries(classifier_stage_test PRIVATE pnlidar::framework pnlidar_classifier_core pnlidar_classifier_testing GTest::gtest_main)
   target_compile_definitions(classifier_stage_test PRIVATE
     PNLIDAR_CLASSIFIER_FIXTURE_DIR="${PNLIDAR_CLASSIFIER_FIXTURE_DIR}")

@@ -42,6 +42,8 @@ classify::GridSpec grid_spec(const Params& p) {
   spec.log2_c = classify::grid_range(c.at(0), c.at(1), c.at(2));
   spec.log2_gamma = classify::grid_range(g.at(0), g.at(1), g.at(2));
   spec.folds = p.get<int>("grid_folds");
+  spec.score = p.get<std::string>("grid_score") == "ap" ? classify::GridScore::AveragePrecision
+                                                        : classify::GridScore::Accuracy;
   spec.threads = p.get<int>("grid_threads");
   return spec;
 }
@@ -75,6 +77,8 @@ class SvmBackend final : public classifiers::ClassifierBackend {
       params.C = g.C;
       params.gamma = g.gamma;
       facts["cv_accuracy"] = g.accuracy;
+      facts["cv_average_precision"] = g.average_precision;
+      facts["grid_score"] = spec_.score == classify::GridScore::Accuracy ? "accuracy" : "ap";
       facts["cv_folds"] = spec_.folds;
       facts["grid_cells"] = g.cells.size();
     }
@@ -117,6 +121,9 @@ class SvmStage : public classifiers::ClassifierStage {
         .doc("[begin, end, step] of log2 gamma in the grid (end included)");
     c.param<std::int64_t>("grid_min_samples", 20).at_least(0)
         .doc("the grid runs only when both classes have at least this many training rows; below, C and gamma as given");
+    c.param("grid_score", "accuracy").choices({"accuracy", "ap"})
+        .doc("what picks the grid's cell: accuracy (grid.py's) or ap, the average precision of the held-out "
+             "decision values, which on easy rows does not leave the choice to a handful of samples");
     c.param<std::int64_t>("grid_folds", 5).range(2, 20).doc("cross-validation folds of the grid search");
     c.param<std::int64_t>("grid_threads", 2).range(1, 64)
         .doc("threads of the grid search, inside the training task");

@@ -67,6 +67,12 @@ nlohmann::json round_json(std::int64_t round, const RoundRecord& r, bool correct
                                         {"positives", r.model->positives},
                                         {"negatives", r.model->negatives}}
                        : nlohmann::json(nullptr);
+  // A round the gate refused has its model scored all the same (what refusing it kept away), but
+  // no frame was classified with it.
+  j["accepted"] = r.gate ? nlohmann::json(r.gate->accepted) : nlohmann::json(nullptr);
+  j["gate_reason"] = r.gate ? nlohmann::json(r.gate->reason) : nlohmann::json(nullptr);
+  j["gate_score_old"] = r.gate ? number(r.gate->score_old) : nlohmann::json(nullptr);
+  j["gate_score_new"] = r.gate ? number(r.gate->score_new) : nlohmann::json(nullptr);
   const ModelScore* s = r.test ? &*r.test : nullptr;
   j["ap"] = s ? number(s->score.curve.ap) : nlohmann::json(nullptr);
   j["f1"] = s ? number(s->score.counts.f1()) : nlohmann::json(nullptr);

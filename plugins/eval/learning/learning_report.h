@@ -33,8 +33,16 @@ struct TrainingFacts {
   std::uint64_t positives = 0, negatives = 0, sequence = 0;
 };
 
+// The classifier's acceptance gate on the round's model (ModelVerdict).
+struct GateFacts {
+  bool accepted = true;
+  std::string reason;
+  double score_old = 0, score_new = 0;  // NaN: not scored
+};
+
 struct RoundRecord {
   RoundTally tally;
+  std::optional<GateFacts> gate;
   std::optional<ModelScore> test;
   std::optional<ModelFacts> model;
   std::optional<TrainingFacts> training;

@@ -70,6 +70,7 @@ class LearningEvaluator : public Stage {
     held_out_ = eval::HeldOutSet({min_iou_, {}, p.get<std::string>("unclustered") == "missed"});
     model_ = ctx.resource<ClassifierModel>("model");
     training_ = ctx.resource<TrainingSet>("training_set");
+    gate_ = ctx.resource<ModelVerdict>("gate");
     if (has_test_) plan_test_set(ctx);
     if (p.get<bool>("sample_log") && !output_dir_.empty()) open_sample_log(ctx);
   }
@@ -92,6 +93,7 @@ class LearningEvaluator : public Stage {
     check_samples(f, "p_samples", det.model_round);
     check_samples(f, "n_samples", det.model_round);
     note_model();
+    note_verdict();
     if (test_complete_) score_pending_models(f.stage());
   }
 
@@ -329,6 +331,18 @@ class LearningEvaluator : public Stage {
     if (has_test_) pending_.push_back(model);
   }
 
+  void note_verdict() {
+    if (!gate_ || gate_.version() == gate_version_) return;
+    gate_version_ = gate_.version();
+    const auto v = gate_.get();
+    if (!v) return;
+    rounds_[v->round].gate = eval::GateFacts{v->accepted, v->reason, v->score_old, v->score_new};
+    if (!v->accepted && v->candidate) {
+      rounds_[v->round].model = {std::string(v->candidate->family()), v->candidate->positives, v->candidate->negatives};
+      if (has_test_) pending_.push_back(v->candidate);
+    }
+  }
+
   void score_pending_models(StageContext& ctx) {
     for (const auto& model : pending_) {
       if (held_out_.dimension() != 0 && model->dimension != held_out_.dimension())
@@ -374,7 +388,8 @@ class LearningEvaluator : public Stage {
   std::map<std::int64_t, eval::RoundRecord> rounds_;
   Resource<ClassifierModel> model_;
   Resource<TrainingSet> training_;
-  std::uint64_t model_version_ = 0, training_version_ = 0;
+  Resource<ModelVerdict> gate_;
+  std::uint64_t model_version_ = 0, training_version_ = 0, gate_version_ = 0;
   std::vector<std::shared_ptr<const ClassifierModel>> pending_;  // new models waiting for the held-out set
   std::uint64_t frames_ = 0, late_test_frames_ = 0, samples_on_test_frames_ = 0, models_scored_ = 0;
   double scoring_ms_total_ = 0, scoring_ms_max_ = 0;

@@ -32,6 +32,7 @@ tx::PositiveRules positive_rules_from(const Params& p) {
   tx::PositiveRules r = motion_tests_from(p);
   r.require_human = p.get<bool>("require_human");
   r.per_cluster_variance = p.get<bool>("per_cluster_variance");
+  r.carry_time = p.get<double>("carry_time");
   return r;
 }
 
@@ -53,6 +54,12 @@ void PositiveExpertStage::declare(Contract& c) {
   c.param<bool>("per_cluster_variance", true)
       .doc("a cluster whose own var_x + var_y exceeds max_variance is never a sample, even on an accepted "
            "trajectory (Fig. 7's red-crossed sample)");
+  c.param<double>("carry_time", 0.0)
+      .at_least(0)
+      .unit("s")
+      .doc("for this long after a track's last accepted judgement its new clusters are positives too, so that a "
+           "person who walked and then stopped is learnt standing (0: only while the window is accepted, the "
+           "paper)");
 }
 
 template <>
@@ -151,7 +158,8 @@ void TrajectoryExpertStage<K>::process(FrameContext& f) {
   if (samples.empty()) return;
   SampleBatch& batch = start_batch(f, tracks.header, features_);
   for (std::size_t k = 0; k < samples.size(); ++k)
-    add_sample(batch, expert_->sample_row(k), kLabel, {samples[k].sequence, samples[k].cluster, samples[k].track, kExpert});
+    add_sample(batch, expert_->sample_row(k), kLabel,
+               {samples[k].sequence, samples[k].cluster, samples[k].track, kExpert, float(samples[k].evidence)});
   ++batches_;
 }
 
@@ -168,7 +176,10 @@ nlohmann::json TrajectoryExpertStage<K>::metrics() const {
   m["expert"] = kExpert;
   m["frames"] = frames_;
   m["batches"] = batches_;
-  if constexpr (K == ExpertKind::Positive) m["failed"]["never_human"] = expert_->counters().failed_never_human;
+  if constexpr (K == ExpertKind::Positive) {
+    m["failed"]["never_human"] = expert_->counters().failed_never_human;
+    m["carried"] = expert_->counters().carried;
+  }
   return m;
 }
 

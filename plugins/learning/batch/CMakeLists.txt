@@ -28,7 +28,7 @@ if(PNLIDAR_BUILD_TESTS)
   pnlidar_add_plugin(learning_batch_fixture SOURCES tests/fixture_stages.cpp
                      OUTPUT_DIRECTORY "${_batch_fixture_dir}" NO_INSTALL)
   pnlidar_add_plugin_test(batch_learning_stage_test PLUGIN learning_batch
-                          SOURCES tests/batch_stage_test.cpp tests/batch_resume_test.cpp
+                          SOURCES tests/batch_stage_test.cpp tests/batch_resume_test.cpp tests/batch_validation_test.cpp
                           LIBRARIES pnlidar::sample_files)
   add_dependencies(batch_learning_stage_test pnlidar_learning_batch_fixture)
   target_compile_definitions(batch_learning_stage_test PRIVATE PNLIDAR_BATCH_FIXTURE_DIR="${_batch_fixture_dir}")

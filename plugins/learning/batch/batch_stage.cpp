@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/round_schedule.h"
+#include "core/validation_split.h"
 #include "pnlidar/learning/sample_files.h"
 #include "pnlidar/plugin.h"
 #include "pnlidar/types/model.h"
@@ -35,6 +36,7 @@ struct PortTotals {
 struct Arrival {
   std::int64_t frame = -1;  // -1: from the seed file
   std::uint8_t source = 0;  // index in kSources
+  bool hand_label() const { return source == 0 || source == kFile; }
 };
 
 }  // namespace
@@ -54,6 +56,8 @@ class BatchLearner : public Stage {
     c.publishes<TrainingSet>(
         "training_set", "each round's set, as many positives as negatives, the oldest first (round_growth)");
     c.reads<ClassifierModel>("model", "the classifier's model in use (await_model)");
+    c.reads<ModelVerdict>("gate", "the classifier's decision on each round's model: a round it did not use "
+                                  "is not waited for (await_model)");
     c.param<std::int64_t>("initial_positives", 5).at_least(1).doc("positives needed for round 0");
     c.param<std::int64_t>("initial_negatives", 5).at_least(1).doc("negatives needed for round 0");
     c.param<std::int64_t>("round_positives", 100).at_least(1).doc("new positives needed for each later round");
@@ -71,6 +75,24 @@ class BatchLearner : public Stage {
             "give round k+1 out only once the classifier uses round k's model (the 'model' resource), so every "
             "round's samples were gathered under the model before it, as in Algorithm 1; false: as soon as the "
             "quota is met. Before any model is published it does not wait");
+    c.param<bool>("validation", false)
+        .doc(
+            "keep every validation_every-th track out of training; its samples with enough evidence "
+            "(SampleOrigin::evidence), with the hand labels, are each round's validation set, on which the "
+            "classifier judges a new model against the one in use (its gate). false: every sample is trained on");
+    c.param<double>("validation_positive_evidence", 5.0)
+        .at_least(0)
+        .unit("s")
+        .doc("a held-out positive judges models only with this much evidence (the P-expert's: s of unbroken "
+             "human-like motion)");
+    c.param<double>("validation_negative_evidence", 60.0)
+        .at_least(0)
+        .unit("s")
+        .doc("a held-out negative judges models only with this much evidence (the N-expert's: s still since the "
+             "track's birth)");
+    c.param<std::int64_t>("validation_every", 4)
+        .at_least(2)
+        .doc("with validation: the tracks whose id is divisible by this are held out of training");
     c.path("samples").doc(
         "LIBSVM file of initial labelled samples (with its <file>.json sidecar), read at open and "
         "counted toward round 0");
@@ -86,6 +108,9 @@ class BatchLearner : public Stage {
     log_ = &ctx.log();
     training_set_ = ctx.resource<TrainingSet>("training_set");
     model_ = ctx.resource<ClassifierModel>("model");
+    gate_ = ctx.resource<ModelVerdict>("gate");
+    split_ = {p.get<bool>("validation"), p.get<double>("validation_positive_evidence"),
+              p.get<double>("validation_negative_evidence"), p.get<std::int64_t>("validation_every")};
     await_model_ = p.get<bool>("await_model");
     RecordedRun earlier;
     if (!ctx.output_dir().empty()) {
@@ -124,6 +149,7 @@ class BatchLearner : public Stage {
     else
       for (std::int8_t label : pool_.labels) schedule_.arrived(label);
     base_rows_ = pool_.rows();
+    base_held_out_ = held_out_.rows();
     base_schedule_ = schedule_;
     record_new_samples();
     // Values published in open() are visible from the first frame: a file that fills round 0
@@ -162,8 +188,13 @@ class BatchLearner : public Stage {
     pool_.values.resize(base_rows_ * pool_.dimension);
     pool_.origins.resize(base_rows_);
     arrivals_.resize(base_rows_);
+    held_out_.labels.resize(base_held_out_);
+    held_out_.values.resize(base_held_out_ * held_out_.dimension);
+    held_out_.origins.resize(base_held_out_);
+    held_out_arrivals_.resize(base_held_out_);
     schedule_ = base_schedule_;
     recorded_ = pool_.rows();
+    held_out_recorded_ = held_out_.rows();
   }
 
   nlohmann::json metrics() const override {
@@ -180,6 +211,11 @@ class BatchLearner : public Stage {
              {{"positives", schedule_.arrived_positives() - std::min(used, schedule_.arrived_positives())},
               {"negatives", schedule_.arrived_negatives() - std::min(used, schedule_.arrived_negatives())}}},
             {"ignored", ignored_},
+            {"validation",
+             {{"active", split_.active()},
+              {"held_out_positives", held_out_.positives()},
+              {"held_out_negatives", held_out_.negatives()},
+              {"dropped", dropped_}}},
             {"resumed", resumed_},
             {"skipped_replayed", skipped_replayed_}};
   }
@@ -189,6 +225,7 @@ class BatchLearner : public Stage {
   void adopt(const std::string& signature, std::uint32_t dimension, const std::string& from) {
     if (!signature_) {
       signature_ = signature, pool_.signature = signature, pool_.dimension = dimension, signature_from_ = from;
+      held_out_.signature = signature, held_out_.dimension = dimension;
       if (recorder_.active()) recorder_.write_sidecar({signature, dimension});
       return;
     }
@@ -224,18 +261,29 @@ class BatchLearner : public Stage {
     }
     const Arrival arrival{std::int64_t(seq), std::uint8_t(port_index(port))};
     for (std::size_t k = 0; k < batch.rows(); ++k) {
-      add(batch.row(k), batch.labels[k], batch.origins.empty() ? SampleOrigin{seq, -1, -1, port} : batch.origins[k],
-          arrival);
-      schedule_.arrived(batch.labels[k]);
       ++(batch.labels[k] > 0 ? totals.positives : totals.negatives);
+      SampleOrigin origin = batch.origins.empty() ? SampleOrigin{seq, -1, -1, port} : batch.origins[k];
+      if (!std::isfinite(origin.evidence) || origin.evidence < 0)
+        throw std::runtime_error(fmt::format("{}: row {} has evidence {}; must be a finite number of seconds >= 0",
+                                             from, k, origin.evidence));
+      if (add(batch.row(k), batch.labels[k], std::move(origin), arrival)) schedule_.arrived(batch.labels[k]);
     }
   }
 
-  void add(std::span<const float> row, std::int8_t label, SampleOrigin origin, Arrival arrival) {
-    pool_.values.insert(pool_.values.end(), row.begin(), row.end());
-    pool_.labels.push_back(label);
-    pool_.origins.push_back(std::move(origin));
-    arrivals_.push_back(arrival);
+  // Into the training pool (true) or held out to judge models by (false, or dropped).
+  bool add(std::span<const float> row, std::int8_t label, SampleOrigin origin, Arrival arrival) {
+    const learning::SampleUse use = split_.use(arrival.hand_label(), origin.track, label, origin.evidence);
+    if (use == learning::SampleUse::Drop) {
+      ++dropped_;
+      return false;
+    }
+    const bool train = use != learning::SampleUse::Judge;
+    LabelledRows& rows = train ? pool_ : held_out_;
+    rows.values.insert(rows.values.end(), row.begin(), row.end());
+    rows.labels.push_back(label);
+    rows.origins.push_back(std::move(origin));
+    (train ? arrivals_ : held_out_arrivals_).push_back(arrival);
+    return train;
   }
 
   // A resumed run: the pool and the per-input totals from the files of the earlier one.
@@ -255,11 +303,12 @@ class BatchLearner : public Stage {
       const Arrival arrival{o.frame, std::uint8_t(source - kSources.begin())};
       if (k == 0 || arrival.frame != arrivals_.back().frame || arrival.source != arrivals_.back().source)
         ++totals_[arrival.source].batches;
-      add(r.samples.row(k), r.samples.labels[k], {o.sequence, o.cluster, o.track, o.expert}, arrival);
+      add(r.samples.row(k), r.samples.labels[k], {o.sequence, o.cluster, o.track, o.expert, o.evidence}, arrival);
       ++(r.samples.labels[k] > 0 ? totals_[arrival.source].positives : totals_[arrival.source].negatives);
       if (o.frame >= 0) replayed_until_ = std::max<std::uint64_t>(replayed_until_.value_or(0), std::uint64_t(o.frame));
     }
     recorded_ = pool_.rows();
+    held_out_recorded_ = held_out_.rows();
   }
 
   // A resumed run: the rounds given out before, so that none is given out twice.
@@ -291,8 +340,11 @@ class BatchLearner : public Stage {
   // samples coming in are about the model before it.
   bool waiting_for_model() const {
     if (!await_model_ || rounds_.empty() || model_.version() == 0) return false;
+    const std::int64_t last = rounds_.back()["round"].get<std::int64_t>();
+    if (gate_ && gate_.version() > 0)
+      if (const auto verdict = gate_.get(); verdict && verdict->round >= last) return false;  // decided, used or not
     const auto model = model_.get();
-    return model && model->round >= 0 && model->round < rounds_.back()["round"].get<std::int64_t>();
+    return model && model->round >= 0 && model->round < last;
   }
 
   void publish_due_round(std::uint64_t sequence) {
@@ -349,7 +401,23 @@ class BatchLearner : public Stage {
       set->labels.push_back(pool_.labels[k]);
       set->origins.push_back(pool_.origins[k]);
     }
+    if (split_.active()) fill_validation(set->validation);
     return set;
+  }
+
+  // The hand labels in the pool, then every held-out sample arrived so far.
+  void fill_validation(LabelledRows& out) const {
+    out.signature = pool_.signature;
+    out.dimension = pool_.dimension;
+    auto append = [&](const LabelledRows& from, std::size_t k) {
+      const auto row = from.row(k);
+      out.values.insert(out.values.end(), row.begin(), row.end());
+      out.labels.push_back(from.labels[k]);
+      out.origins.push_back(from.origins[k]);
+    };
+    for (std::size_t k = 0; k < pool_.rows(); ++k)
+      if (arrivals_[k].hand_label()) append(pool_, k);
+    for (std::size_t k = 0; k < held_out_.rows(); ++k) append(held_out_, k);
   }
 
   // Appends the samples that arrived since the last call, with their origins, and flushes both
@@ -358,14 +426,20 @@ class BatchLearner : public Stage {
     if (!recorder_.active()) return;
     text_.clear();
     origins_text_.clear();
-    for (; recorded_ < pool_.rows(); ++recorded_) {
-      sample_files::append_row(text_, pool_.labels[recorded_], pool_.row(recorded_));
-      const SampleOrigin& o = pool_.origins[recorded_];
-      const Arrival& a = arrivals_[recorded_];
-      sample_files::append_origin(origins_text_,
-                                  {a.frame, kSources[a.source], o.sequence, o.cluster, o.track, o.expert});
-    }
+    // Held-out samples go into the same files: read back, the same split sends them to the same place.
+    append_records(pool_, arrivals_, recorded_);
+    append_records(held_out_, held_out_arrivals_, held_out_recorded_);
     recorder_.append(text_, origins_text_);
+  }
+
+  void append_records(const LabelledRows& rows, const std::vector<Arrival>& arrivals, std::size_t& recorded) {
+    for (; recorded < rows.rows(); ++recorded) {
+      sample_files::append_row(text_, rows.labels[recorded], rows.row(recorded));
+      const SampleOrigin& o = rows.origins[recorded];
+      const Arrival& a = arrivals[recorded];
+      sample_files::append_origin(origins_text_, {a.frame, kSources[a.source], o.sequence, o.cluster, o.track,
+                                                  o.expert, o.evidence});
+    }
   }
 
   learning::RoundRules rules_;
@@ -374,6 +448,8 @@ class BatchLearner : public Stage {
   const Logger* log_ = nullptr;
   Resource<TrainingSet> training_set_;
   Resource<ClassifierModel> model_;
+  Resource<ModelVerdict> gate_;
+  learning::ValidationSplit split_;
   bool await_model_ = true;
   static constexpr std::chrono::seconds kLongWait{300};
   std::optional<std::chrono::steady_clock::time_point> waiting_since_;
@@ -383,6 +459,10 @@ class BatchLearner : public Stage {
   LabelledRows pool_;                   // every sample collected, in arrival order
   std::vector<Arrival> arrivals_;       // per pool row
   std::size_t base_rows_ = 0;           // the pool after open(), where reset() goes back to
+  LabelledRows held_out_;               // samples kept out of training to judge models by (validation_evidence)
+  std::vector<Arrival> held_out_arrivals_;
+  std::size_t base_held_out_ = 0, held_out_recorded_ = 0;
+  std::uint64_t dropped_ = 0;           // held out, but with too little evidence to judge by
   std::array<PortTotals, 4> totals_{};  // initial, positive, negative, file
   std::uint64_t ignored_ = 0, last_sequence_ = 0, skipped_replayed_ = 0;
   nlohmann::json rounds_ = nlohmann::json::array();

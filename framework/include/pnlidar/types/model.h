@@ -2,6 +2,8 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <limits>
+#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
@@ -31,6 +33,24 @@ class PNLIDAR_API ClassifierModel : public Payload {
   std::int64_t round = 0;      // training round (0: initial or offline)
   std::uint64_t positives = 0, negatives = 0;  // samples it was trained on
   nlohmann::json training = nlohmann::json::object();  // family-specific facts (C, gamma, trees, ...)
+};
+
+// A classifier's decision on a model it trained: used (accepted) or not, and why. Published
+// for every training that produced a model, so that a learner waiting for the round's model
+// knows when it will not come, and evaluators can report the gate's decisions.
+struct PNLIDAR_API ModelVerdict : Payload {
+  PNLIDAR_PAYLOAD("pnlidar.ModelVerdict");
+  nlohmann::json to_json() const override;
+
+  std::int64_t round = 0;
+  bool accepted = true;
+  std::string reason;  // "no model in use", "no validation samples", "scores no worse", "scores worse"
+  // Scores on the validation samples (NaN: not scored): the model in use, the new one.
+  double score_old = std::numeric_limits<double>::quiet_NaN();
+  double score_new = std::numeric_limits<double>::quiet_NaN();
+  std::uint64_t validation_positives = 0, validation_negatives = 0;
+  std::int64_t round_in_use = -1;  // the round of the model in use after the decision
+  std::shared_ptr<const ClassifierModel> candidate;  // the model judged, used or not
 };
 
 }  // namespace pnlidar

@@ -16,6 +16,10 @@ struct SampleOrigin {
   std::int32_t cluster = -1;   // index in that frame's cluster list (-1: unknown)
   std::int64_t track = -1;     // track it was taken from (-1: none)
   std::string expert;          // who labelled it: "truth", "p", "n", "file", ...
+  // Seconds of consistent evidence behind the label when it was given (0: none stated). The
+  // trajectory experts state how long the track has kept the behaviour its label rests on, so
+  // a learner can tell a minute of evidence from a moment (learning.batch's validation set).
+  float evidence = 0;
 };
 
 // Labelled feature rows (+1 human, -1 not), all of one feature signature.
@@ -50,6 +54,9 @@ struct PNLIDAR_API TrainingSet : Payload, LabelledRows {
   nlohmann::json to_json() const override;
   std::uint64_t round = 0;     // 0 = the initial training
   std::uint64_t sequence = 0;  // frame at which the set was completed
+  // Samples the learner trusts and did not put in the set, for judging the model trained on
+  // it against the one in use (the classifier's acceptance gate). Empty: no gate.
+  LabelledRows validation;
 };
 
 }  // namespace pnlidar

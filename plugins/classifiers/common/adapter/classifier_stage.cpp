@@ -8,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "pnlidar/classify/gate.h"
 #include "pnlidar/classify/model_file.h"
 #include "pnlidar/learning/sample_files.h"
 #include "pnlidar/types/detections.h"
@@ -26,7 +27,9 @@ void declare_classifier(Contract& c, std::string doc) {
   c.output<Detections>("detections",
                        "P(human) and the decision for every row (NaN and not human while there is no model)");
   c.reads<TrainingSet>("training_set", "each new set is trained on; its model replaces the current one when ready");
-  c.publishes<ClassifierModel>("model", "every model this stage loads or trains, for learners and evaluators");
+  c.publishes<ClassifierModel>("model", "every model this stage loads or uses, for learners and evaluators");
+  c.publishes<ModelVerdict>("gate", "the decision on every model trained from a training set: used or not, with "
+                                    "both models' scores on the set's validation samples");
   c.path("model").doc("a model file (pnlidar.model/v1) to load at open; empty: none");
   c.path("training_samples")
       .doc("LIBSVM-format samples (\"+1 1:v 2:v ...\") with a sidecar <file>.json {signature, dimension}, "
@@ -37,6 +40,12 @@ void declare_classifier(Contract& c, std::string doc) {
   c.param<std::int64_t>("model_lag", 1).range(0, 1000000).unit("frames")
       .doc("deterministic runs: a model trained on a set first seen at frame F is used from frame F + model_lag "
            "(waiting for the training if need be); other runs swap it in as soon as it is ready");
+  c.param<bool>("gate", true)
+      .doc("a model trained on a set that carries validation samples (TrainingSet::validation, of both classes) "
+           "replaces the model in use only if its average precision on them is no worse (gate_tolerance); "
+           "false: every trained model is used, as in the paper");
+  c.param<double>("gate_tolerance", 0.0).range(0, 1).unit("AP")
+      .doc("how much lower than the model in use a new model may score on the validation samples and still be used");
   c.param("balance", "subsample").choices({"subsample", "none"})
       .doc("subsample: train on all of the smaller class and a seeded random subset of the larger (1:1); "
            "none: on every sample");
@@ -52,6 +61,8 @@ namespace {
 // What a background training hands back to the frame thread.
 struct JobResult {
   std::shared_ptr<const ScaledModel> model;
+  double score_new = std::numeric_limits<double>::quiet_NaN();  // on the set's validation samples
+  double score_against = std::numeric_limits<double>::quiet_NaN();  // the model in use at submission
   nlohmann::json record;
   std::string error;
   bool superseded = false;
@@ -61,6 +72,8 @@ struct Job {
   std::int64_t round = 0;
   std::uint64_t order = 0;      // submission order, for latest.json
   std::uint64_t due_frame = 0;  // deterministic runs: the frame that uses its model
+  std::shared_ptr<const TrainingSet> set;
+  std::shared_ptr<const ScaledModel> against;  // the model in use when it was submitted
   TaskHandle handle;
   std::shared_ptr<JobResult> result;
 };
@@ -73,7 +86,17 @@ struct Shared {
   Logger log;
   std::atomic<std::uint64_t> newest_order{0};
   ModelSaver saver;
+  bool gate = true;
+  double gate_tolerance = 0;
 };
+
+// Average precision of `model` on `rows`; NaN without validation rows of both classes.
+double validation_score(const ClassifierModel* model, const LabelledRows& rows) {
+  if (!model || rows.positives() == 0 || rows.negatives() == 0) return std::numeric_limits<double>::quiet_NaN();
+  std::vector<float> p(rows.rows());
+  model->predict(rows.values, p);
+  return classify::average_precision(p, rows.labels);
+}
 
 std::string signature_clash(const std::string& what, const std::string& has, const std::string& features) {
   return what + " was made for features '" + has + "', but input 'features' carries '" + features +
@@ -101,16 +124,19 @@ struct ClassifierStage::State {
   std::string source = "none", initial_source = "none";
   Resource<TrainingSet> training_set;
   Resource<ClassifierModel> model_out;
+  Resource<ModelVerdict> verdict_out;
   std::uint64_t seen_version = 0;
   std::deque<Job> jobs;
   std::uint64_t next_order = 1;
 
   nlohmann::json rounds = nlohmann::json::array();
   nlohmann::json failures = nlohmann::json::array();
+  std::uint64_t rounds_rejected = 0;
   // Resumed: the round of the model read back; sets of no later round are not trained again.
   std::optional<std::int64_t> resumed_round;
   nlohmann::json skipped_rounds = nlohmann::json::array();
   std::uint64_t frames = 0, frames_without_model = 0;
+  std::shared_ptr<const ModelVerdict> last_verdict;
 
   void use(std::shared_ptr<const ScaledModel> m, std::string from) {
     model = std::move(m);
@@ -136,10 +162,47 @@ struct ClassifierStage::State {
       shared->log.warn("training of round {} failed; the current model stays: {}", job.round, why);
       return;
     }
+    const ModelVerdict& verdict = judge(job, r);
     nlohmann::json record = r.record;
-    record["used_from_frame"] = frame ? nlohmann::json(*frame) : nlohmann::json(nullptr);
+    record["accepted"] = verdict.accepted;
+    record["gate"] = verdict.to_json();
+    record["used_from_frame"] = frame && verdict.accepted ? nlohmann::json(*frame) : nlohmann::json(nullptr);
     rounds.push_back(std::move(record));
-    use(r.model, "training_set");
+    if (verdict.accepted) {
+      if (std::string err = shared->saver.save_latest(*r.model, job.order); !err.empty())
+        rounds.back()["save_error"] = err;
+      use(r.model, "training_set");
+    } else {
+      ++rounds_rejected;
+      shared->log.info("round {} not used: its model scores {:.4f} on {} validation samples, the one in use (round {}) "
+                       "{:.4f}",
+                       job.round, verdict.score_new, verdict.validation_positives + verdict.validation_negatives,
+                       verdict.round_in_use, verdict.score_old);
+    }
+    if (verdict_out) verdict_out.publish(last_verdict);
+  }
+
+  // The gate's decision on a trained model, against the model in use now.
+  const ModelVerdict& judge(const Job& job, const JobResult& r) {
+    auto v = std::make_shared<ModelVerdict>();
+    v->round = job.round;
+    v->candidate = r.model;
+    const LabelledRows& validation = job.set->validation;
+    v->validation_positives = validation.positives();
+    v->validation_negatives = validation.negatives();
+    if (shared->gate) {
+      v->score_new = r.score_new;
+      // Scored in the task against the model of its submission; another one may have come in since.
+      v->score_old = model == job.against ? r.score_against : validation_score(model.get(), validation);
+      const classify::GateDecision d = classify::decide(v->score_old, v->score_new, shared->gate_tolerance);
+      v->accepted = d.accepted;
+      v->reason = d.reason;
+    } else {
+      v->reason = "gate off";
+    }
+    v->round_in_use = v->accepted ? job.round : (model ? model->round : -1);
+    last_verdict = v;
+    return *v;
   }
 
   void install_finished(std::uint64_t frame) {
@@ -200,11 +263,13 @@ struct ClassifierStage::State {
     job.order = next_order++;
     job.due_frame = frame + lag;
     job.result = std::make_shared<JobResult>();
+    job.set = set;
+    job.against = model;
     shared->newest_order = job.order;
     const std::uint64_t round_seed = classify::mix_seed(seed, set->round);
     job.handle = tasks.submit(
         name + ": train round " + std::to_string(set->round),
-        [sh = shared, set, result = job.result, order = job.order, round_seed](std::stop_token stop) {
+        [sh = shared, set, against = model, result = job.result, order = job.order, round_seed](std::stop_token stop) {
           if (!sh->deterministic && sh->newest_order.load() > order) {
             result->superseded = true;
             return;
@@ -214,7 +279,12 @@ struct ClassifierStage::State {
                                set->values, set->labels};
             TrainingResult t = train_model(*sh->backend, src, sh->balance, round_seed, std::int64_t(set->round), stop);
             result->record = round_record(*t.model, t.train_ms);
-            if (std::string err = sh->saver.save(*t.model, order); !err.empty()) result->record["save_error"] = err;
+            if (sh->gate) {
+              result->score_new = validation_score(t.model.get(), set->validation);
+              result->score_against = validation_score(against.get(), set->validation);
+            }
+            // Every trained model is kept; latest.json names only a model that was used.
+            if (std::string err = sh->saver.save_round(*t.model); !err.empty()) result->record["save_error"] = err;
             result->model = std::move(t.model);
           } catch (const std::exception& e) {
             result->error = e.what();
@@ -244,11 +314,14 @@ void ClassifierStage::open(StageContext& ctx, const Params& p) {
   s.deterministic = ctx.deterministic();
   s.training_set = ctx.resource<TrainingSet>("training_set");
   s.model_out = ctx.resource<ClassifierModel>("model");
+  s.verdict_out = ctx.resource<ModelVerdict>("gate");
 
   s.shared = std::make_shared<Shared>();
   s.shared->backend = s.backend;
   s.shared->balance = classify::parse_balance(p.get<std::string>("balance"));
   s.shared->deterministic = s.deterministic;
+  s.shared->gate = p.get<bool>("gate");
+  s.shared->gate_tolerance = p.get<double>("gate_tolerance");
   s.shared->log = ctx.log();
   if (p.get<bool>("save_models") && !ctx.output_dir().empty())
     s.shared->saver.open(ctx.output_dir() / "models" / ctx.name(), ctx.log());
@@ -379,6 +452,7 @@ nlohmann::json ClassifierStage::metrics() const {
           {"model_source", s.source},
           {"current_round", s.model ? s.model->round : -1},
           {"rounds_trained", s.rounds.size()},
+          {"rounds_rejected", s.rounds_rejected},
           {"rounds", s.rounds},
           {"failed", s.failures},
           {"frames", s.frames},

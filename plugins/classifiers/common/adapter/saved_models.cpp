@@ -15,19 +15,33 @@ std::shared_ptr<ScaledModel> load_model_file(const ClassifierBackend& backend, c
 }
 
 std::string ModelSaver::save(const ScaledModel& model, std::uint64_t order) {
+  // The round's own file first: latest.json never names a model that has no round file.
+  if (std::string err = save_round(model); !err.empty()) return err;
+  return save_latest(model, order);
+}
+
+std::string ModelSaver::save_round(const ScaledModel& model) {
   if (!enabled()) return {};
   try {
-    const std::string text = model.file_json().dump() + "\n";
-    // The round's own file first: latest.json never names a model that has no round file.
-    write_file_atomically(dir_ / ("round_" + std::to_string(model.round) + ".json"), text);
+    write_file_atomically(dir_ / ("round_" + std::to_string(model.round) + ".json"), model.file_json().dump() + "\n");
+    return {};
+  } catch (const std::exception& e) {
+    log_.warn("model of round {} not saved: {}", model.round, e.what());
+    return e.what();
+  }
+}
+
+std::string ModelSaver::save_latest(const ScaledModel& model, std::uint64_t order) {
+  if (!enabled()) return {};
+  try {
     std::lock_guard lock(mutex_);
     if (order >= latest_order_) {
-      write_file_atomically(latest_path(), text);
+      write_file_atomically(latest_path(), model.file_json().dump() + "\n");
       latest_order_ = order;
     }
     return {};
   } catch (const std::exception& e) {
-    log_.warn("model of round {} not saved: {}", model.round, e.what());
+    log_.warn("model of round {} not saved as {}: {}", model.round, latest_path().string(), e.what());
     return e.what();
   }
 }

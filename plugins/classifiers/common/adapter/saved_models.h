@@ -34,6 +34,9 @@ class ModelSaver {
   // it. Thread-safe. Returns an error message, empty on success: a model that cannot be written is
   // still used.
   std::string save(const ScaledModel& model, std::uint64_t order);
+  // Only round_<k>.json (a model trained but not yet, or never, used), and only latest.json.
+  std::string save_round(const ScaledModel& model);
+  std::string save_latest(const ScaledModel& model, std::uint64_t order);
   // A fresh run: removes the round_<k>.json and latest.json an earlier run left, so that resuming
   // this run never starts from a model of that one.
   void remove_earlier_models() const;

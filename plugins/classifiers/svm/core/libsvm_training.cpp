@@ -1,5 +1,7 @@
 #include "libsvm_training.h"
 
+#include "pnlidar/classify/average_precision.h"
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -147,14 +149,14 @@ std::vector<int> stratified_folds(const LibsvmProblem& problem, int folds, std::
   return fold;
 }
 
-std::uint32_t cross_validation_correct(const LibsvmProblem& problem, const SvmParams& params,
-                                       std::span<const int> folds, int fold_count) {
+std::vector<double> cross_validation_decisions(const LibsvmProblem& problem, const SvmParams& params,
+                                               std::span<const int> folds, int fold_count) {
   silence_libsvm();
   const svm_parameter param = libsvm_parameter(params, false);
   std::vector<std::uint32_t> train_rows;
   std::vector<double> y;
   std::vector<svm_node*> x;
-  std::uint32_t correct = 0;
+  std::vector<double> decisions(problem.rows(), 0.0);
   for (int f = 0; f < fold_count; ++f) {
     train_rows.clear();
     for (std::size_t i = 0; i < problem.rows(); ++i)
@@ -164,12 +166,44 @@ std::uint32_t cross_validation_correct(const LibsvmProblem& problem, const SvmPa
     if (const char* why = svm_check_parameter(&sub, &param))
       throw std::invalid_argument(std::string("LIBSVM refuses the parameters: ") + why);
     svm_model* model = svm_train(&sub, &param);
-    for (std::size_t i = 0; i < problem.rows(); ++i)
-      if (folds[i] == f) correct += svm_predict(model, problem.row(i)) == problem.label(i);
+    // LIBSVM's decision value is for its first label; a fold with one class has no second.
+    const double sign = svm_get_nr_class(model) == 2 && model->label[0] != 1 ? -1.0 : 1.0;
+    for (std::size_t i = 0; i < problem.rows(); ++i) {
+      if (folds[i] != f) continue;
+      double value = 0;
+      const double label = svm_predict_values(model, problem.row(i), &value);
+      decisions[i] = svm_get_nr_class(model) == 2 ? sign * value : (label > 0 ? 1.0 : -1.0);
+    }
     svm_free_and_destroy_model(&model);
   }
+  return decisions;
+}
+
+std::uint32_t cross_validation_correct(const LibsvmProblem& problem, const SvmParams& params,
+                                       std::span<const int> folds, int fold_count) {
+  const std::vector<double> d = cross_validation_decisions(problem, params, folds, fold_count);
+  std::uint32_t correct = 0;
+  for (std::size_t i = 0; i < problem.rows(); ++i) correct += (d[i] > 0 ? 1.0 : -1.0) == problem.label(i);
   return correct;
 }
+
+namespace {
+
+void score_cell(GridCell& cell, const LibsvmProblem& problem, const SvmParams& params, std::span<const int> folds,
+                int fold_count) {
+  const std::vector<double> d = cross_validation_decisions(problem, params, folds, fold_count);
+  std::vector<float> scores(d.begin(), d.end());
+  std::vector<std::int8_t> labels(problem.rows());
+  cell.correct = 0;
+  for (std::size_t i = 0; i < problem.rows(); ++i) {
+    labels[i] = problem.label(i) > 0 ? 1 : -1;
+    cell.correct += (d[i] > 0 ? 1 : -1) == labels[i];
+  }
+  const double ap = average_precision(scores, labels);
+  cell.average_precision = std::isnan(ap) ? 0.0 : ap;
+}
+
+}  // namespace
 
 std::vector<double> grid_range(double begin, double end, double step) {
   if (step == 0) throw std::invalid_argument("grid range: the step is 0");
@@ -205,7 +239,7 @@ GridResult grid_search(const LibsvmProblem& problem, const SvmParams& base, cons
         SvmParams p = base;
         p.C = std::exp2(result.cells[k].log2_c);
         p.gamma = std::exp2(result.cells[k].log2_gamma);
-        result.cells[k].correct = cross_validation_correct(problem, p, folds, spec.folds);
+        score_cell(result.cells[k], problem, p, folds, spec.folds);
       } catch (...) {
         std::lock_guard lock(failure_mutex);
         if (!failure) failure = std::current_exception();
@@ -222,16 +256,20 @@ GridResult grid_search(const LibsvmProblem& problem, const SvmParams& base, cons
   if (failure) std::rethrow_exception(failure);
   if (halted) throw std::runtime_error("grid search stopped before it finished");
 
+  auto score = [&](const GridCell& c) {
+    return spec.score == GridScore::Accuracy ? double(c.correct) : c.average_precision;
+  };
   const GridCell* best = &result.cells.front();
   for (const GridCell& c : result.cells) {
-    const bool better = c.correct > best->correct ||
-                        (c.correct == best->correct &&
+    const bool better = score(c) > score(*best) ||
+                        (score(c) == score(*best) &&
                          (c.log2_c < best->log2_c || (c.log2_c == best->log2_c && c.log2_gamma < best->log2_gamma)));
     if (better) best = &c;
   }
   result.C = std::exp2(best->log2_c);
   result.gamma = std::exp2(best->log2_gamma);
   result.accuracy = problem.rows() ? double(best->correct) / double(problem.rows()) : 0.0;
+  result.average_precision = best->average_precision;
   return result;
 }
 

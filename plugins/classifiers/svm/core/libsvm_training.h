@@ -74,11 +74,20 @@ std::vector<int> stratified_folds(const LibsvmProblem& problem, int folds, std::
 // Rows predicted right in a k-fold cross validation (LIBSVM's plain decision, no probability).
 std::uint32_t cross_validation_correct(const LibsvmProblem& problem, const SvmParams& params,
                                        std::span<const int> folds, int fold_count);
+// Every row's decision value from the model of the folds it was not in (> 0: human).
+std::vector<double> cross_validation_decisions(const LibsvmProblem& problem, const SvmParams& params,
+                                               std::span<const int> folds, int fold_count);
 
 // grid.py's range: begin, begin + step, ... while not past end (end included).
 std::vector<double> grid_range(double begin, double end, double step);
 
+// What a grid cell is judged by. Accuracy: grid.py's. On easy rows many cells are right on all but
+// a handful, and which wins is chance; the average precision of the held-out decision values also
+// counts how far each row lies on its side, and ties far less.
+enum class GridScore { Accuracy, AveragePrecision };
+
 struct GridSpec {
+  GridScore score = GridScore::Accuracy;
   std::vector<double> log2_c = grid_range(-5, 15, 2);
   std::vector<double> log2_gamma = grid_range(3, -15, -2);
   int folds = 5;
@@ -88,16 +97,18 @@ struct GridSpec {
 struct GridCell {
   double log2_c = 0, log2_gamma = 0;
   std::uint32_t correct = 0;
+  double average_precision = 0;  // of the held-out decision values
 };
 
 struct GridResult {
   double C = 0, gamma = 0;
   double accuracy = 0;  // cross-validation accuracy of the chosen pair, in [0, 1]
+  double average_precision = 0;  // and its held-out decision values' average precision
   std::vector<GridCell> cells;
 };
 
 // Every (C, gamma) pair of the grid by cross validation on `threads` threads; the best
-// accuracy wins, ties going to the smaller C, then the smaller gamma (the same answer
+// score (spec.score) wins, ties going to the smaller C, then the smaller gamma (the same answer
 // whatever the threads' order). `stop` is polled between cells; when it returns true the
 // search throws std::runtime_error.
 GridResult grid_search(const LibsvmProblem& problem, const SvmParams& base, const GridSpec& spec, std::uint64_t seed,

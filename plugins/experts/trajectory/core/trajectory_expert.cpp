@@ -80,6 +80,10 @@ void TrajectoryExpert::judge(std::int64_t id, Track& t) {
       rules_);
   t.accepted_now = v.accepted;
   if (!v.judged) return;
+  if (!v.accepted)
+    t.accepted_since = -1;
+  else if (t.accepted_since < 0)
+    t.accepted_since = t.ring[v.stats.first].stamp;
   ++counters_.judgements;
   if (!t.judged) ++counters_.trajectories_judged;
   t.judged = true;
@@ -90,29 +94,46 @@ void TrajectoryExpert::judge(std::int64_t id, Track& t) {
   counters_.failed_never_human += (v.failures & kNeverHuman) != 0;
   counters_.failed_moved_since_birth += (v.failures & kMovedSinceBirth) != 0;
   counters_.failed_too_young += (v.failures & kTooYoung) != 0;
-  if (!v.accepted) return;
+  if (!v.accepted) {
+    carry(id, t);
+    return;
+  }
   ++counters_.accepted_judgements;
   if (!t.accepted_once) ++counters_.trajectories_accepted;
   t.accepted_once = true;
+  t.last_accepted = t.ring.back().stamp;
   const std::size_t end = v.stats.first + v.stats.entries;
-  for (std::size_t i = v.stats.first; i < end; ++i) {
-    if (limits_.max_track_samples != 0 && t.samples >= limits_.max_track_samples) break;
-    const TrackEntry& e = t.ring[i];
-    // A microsecond of slack: stamps of a 10 Hz scan are sums of 0.1 s and carry rounding.
-    if (limits_.min_interval > 0 && t.samples > 0 && !e.emitted && e.stamp + 1e-6 < t.last_sample_stamp + limits_.min_interval) {
-      ++counters_.spaced_out;
-      continue;
-    }
-    const bool take = std::visit(
-        [&](const auto& r) {
-          if constexpr (std::is_same_v<std::decay_t<decltype(r)>, PositiveRules>)
-            return positive_sample(e, r);
-          else
-            return negative_sample(e, r);
-        },
-        rules_);
-    if (take) emit(id, t, i);
+  for (std::size_t i = v.stats.first; i < end; ++i)
+    if (!offer(id, t, i)) break;
+}
+
+bool TrajectoryExpert::offer(std::int64_t id, Track& t, std::size_t i) {
+  if (limits_.max_track_samples != 0 && t.samples >= limits_.max_track_samples) return false;
+  const TrackEntry& e = t.ring[i];
+  // A microsecond of slack: stamps of a 10 Hz scan are sums of 0.1 s and carry rounding.
+  if (limits_.min_interval > 0 && t.samples > 0 && !e.emitted && e.stamp + 1e-6 < t.last_sample_stamp + limits_.min_interval) {
+    ++counters_.spaced_out;
+    return true;
   }
+  const bool take = std::visit(
+      [&](const auto& r) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(r)>, PositiveRules>)
+          return positive_sample(e, r);
+        else
+          return negative_sample(e, r);
+      },
+      rules_);
+  if (take) emit(id, t, i);
+  return true;
+}
+
+void TrajectoryExpert::carry(std::int64_t id, Track& t) {
+  const auto* rules = std::get_if<PositiveRules>(&rules_);
+  if (!rules || rules->carry_time <= 0 || t.last_accepted < 0) return;
+  if (t.ring.back().stamp - t.last_accepted > rules->carry_time + 1e-6) return;
+  const std::uint64_t before = counters_.samples;
+  offer(id, t, t.ring.size() - 1);
+  counters_.carried += counters_.samples - before;
 }
 
 void TrajectoryExpert::emit(std::int64_t id, Track& t, std::size_t i) {
@@ -120,7 +141,7 @@ void TrajectoryExpert::emit(std::int64_t id, Track& t, std::size_t i) {
   e.emitted = true;
   ++t.samples;
   t.last_sample_stamp = e.stamp;
-  samples_.push_back({id, e.sequence, e.cluster});
+  samples_.push_back({id, e.sequence, e.cluster, evidence_of(t)});
   const auto row = t.ring.row(i);
   sample_rows_.insert(sample_rows_.end(), row.begin(), row.end());
   ++counters_.samples;
@@ -129,6 +150,18 @@ void TrajectoryExpert::emit(std::int64_t id, Track& t, std::size_t i) {
 bool TrajectoryExpert::accepted_now(std::int64_t id) const {
   const auto it = tracks_.find(id);
   return it != tracks_.end() && it->second.accepted_now;
+}
+
+double TrajectoryExpert::evidence_of(const Track& t) const {
+  if (t.ring.empty()) return 0;
+  if (const auto* n = std::get_if<NegativeRules>(&rules_))
+    return t.life.farthest <= n->still_radius ? t.life.observed() : 0;
+  return t.accepted_since < 0 ? 0 : t.ring.back().stamp - t.accepted_since;
+}
+
+double TrajectoryExpert::evidence(std::int64_t id) const {
+  const auto it = tracks_.find(id);
+  return it == tracks_.end() ? 0 : evidence_of(it->second);
 }
 
 void TrajectoryExpert::reset() {

@@ -20,6 +20,8 @@ struct ExpertSample {
   std::int64_t track = -1;
   std::uint64_t sequence = 0;  // frame of the cluster
   std::int32_t cluster = -1;
+  // s of consistent evidence behind the label (see TrajectoryExpert::evidence()).
+  double evidence = 0;
 };
 
 // How a track's samples are rationed: a still track gives a near-copy of one cluster every
@@ -38,6 +40,7 @@ struct ExpertCounters {
   std::uint64_t failed_path = 0, failed_speed = 0, failed_variance = 0, failed_spread = 0, failed_never_human = 0;
   std::uint64_t failed_moved_since_birth = 0, failed_too_young = 0;
   std::uint64_t spaced_out = 0;  // entries of accepted stretches skipped by min_interval
+  std::uint64_t carried = 0;     // P-expert: samples of tracks no longer accepted (carry_time)
   std::uint64_t samples = 0;
   std::uint64_t dropped_entries = 0;  // oldest entries dropped by the max_entries cap
 };
@@ -65,6 +68,11 @@ class TrajectoryExpert {
   }
   // Whether the latest judgement of a live track accepted it (false for unknown tracks).
   bool accepted_now(std::int64_t id) const;
+  // How long a track has shown what its label rests on, in s. P-expert: since the start of the
+  // first window of an unbroken run of accepted judgements (a rejection starts it again).
+  // N-expert: since its birth, if every position since lay within still_radius of the first
+  // (0 once it strayed farther). 0 for unknown tracks.
+  double evidence(std::int64_t id) const;
   std::size_t live_tracks() const { return tracks_.size(); }
 
   const ExpertCounters& counters() const { return counters_; }
@@ -81,7 +89,16 @@ class TrajectoryExpert {
     std::uint64_t seen_frame = 0;
     std::size_t samples = 0;
     double last_sample_stamp = 0;
+    double accepted_since = -1;  // P-expert: stamp where the unbroken accepted run began; < 0: none
+    double last_accepted = -1;   // stamp of the latest entry of the last accepted judgement; < 0: none
   };
+
+  // Gives out entry i as a sample if its rules and the spacing let it; false when the track's cap is reached.
+  bool offer(std::int64_t id, Track& t, std::size_t i);
+  // P-expert, carry_time: the newest entry of a track accepted not long ago.
+  void carry(std::int64_t id, Track& t);
+
+  double evidence_of(const Track& t) const;
 
   void judge(std::int64_t id, Track& t);
   void emit(std::int64_t id, Track& t, std::size_t i);

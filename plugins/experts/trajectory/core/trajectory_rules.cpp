@@ -35,6 +35,7 @@ TrajectoryStats trajectory_stats(const EntryRing& ring, std::size_t first, std::
 
 std::optional<std::string> PositiveRules::problem() const {
   if (min_speed > max_speed) return "min_speed exceeds max_speed: no speed is human-like";
+  if (!(carry_time >= 0)) return "carry_time must be >= 0";
   return std::nullopt;
 }
 

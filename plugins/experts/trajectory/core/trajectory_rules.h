@@ -53,6 +53,11 @@ struct PositiveRules {
   double max_variance = 0.1;  // m^2: sigma_max^2
   bool require_human = true;  // at least one cluster of the track classified human
   bool per_cluster_variance = true;  // a cluster above max_variance is never a sample (Fig. 7)
+  // A person who walked and then stopped is still a person: for this long after a track's last
+  // accepted judgement its new clusters are positives too, although the window no longer looks
+  // like a walk (the still and sitting people the N-expert's eq. 13 mistakes for furniture).
+  // 0: none (the paper).
+  double carry_time = 0;  // s
 
   std::optional<std::string> problem() const;  // a broken combination, named; nullopt when fine
 };

@@ -62,6 +62,9 @@ std::vector<Emitted> run_walker(TrajectoryExpert& x, std::size_t frames, const s
   return all;
 }
 
+// The frame of the last sample that came out (0 if none).
+std::uint64_t x_last(const std::vector<Emitted>& e) { return e.empty() ? 0 : e.back().frame; }
+
 std::set<std::uint64_t> sequences(const std::vector<Emitted>& e) {
   std::set<std::uint64_t> s;
   for (const auto& x : e) s.insert(x.sample.sequence);
@@ -120,6 +123,63 @@ TEST(PositiveExpert, SkipsAClusterTooUncertainOnItsOwn) {
   }
   EXPECT_EQ(all.size(), 38u);  // not 0 (human) nor 35 (0.5 m^2)
   EXPECT_EQ(sequences(all).count(35), 0u);
+}
+
+// Track 7 walks at 1 m/s for 5 s, then stands where it stopped for `standing` scans (human at frame 10).
+std::vector<Emitted> walk_then_stand(TrajectoryExpert& x, std::size_t standing) {
+  std::vector<Emitted> all;
+  for (std::size_t k = 0; k < 50 + standing; ++k) {
+    TrackEntry e = walking_entry(k, 1.0, 0.0, 0.01, k == 10);
+    if (k >= 50) e.x = 5.0, e.vx = 0;
+    const auto out = step(x, k, {{7, e}});
+    all.insert(all.end(), out.begin(), out.end());
+  }
+  return all;
+}
+
+TEST(PositiveExpert, CarryTimeKeepsAPersonWhoStoppedAPositiveForThatLong) {
+  // Without carry_time the window stops being a walk once the mean speed falls below 0.3 m/s
+  // (50 of the k + 1 entries walking: accepted up to k = 165), and the standing clusters after
+  // that are no samples.
+  TrajectoryExpert paper(walking_rules(), 600);
+  const auto plain = walk_then_stand(paper, 300);
+  EXPECT_EQ(x_last(plain), 165u);
+  EXPECT_EQ(paper.counters().carried, 0u);
+  // With 10 s: 100 scans more.
+  PositiveRules rules = walking_rules();
+  rules.carry_time = 10.0;
+  TrajectoryExpert carrying(rules, 600);
+  const auto carried = walk_then_stand(carrying, 300);
+  EXPECT_EQ(x_last(carried), 265u);
+  EXPECT_EQ(carrying.counters().carried, 100u);
+  EXPECT_EQ(carried.size(), plain.size() + 100u);
+}
+
+TEST(TrajectoryExpert, EvidenceIsTheUnbrokenWalkForPositivesAndTheStillnessSinceBirthForNegatives) {
+  TrajectoryExpert p(walking_rules(), 600);
+  const auto walked = run_walker(p, 60, {10});
+  // Accepted from frame 30 on, over the window from frame 0: the sample of frame 59 has 5.9 s.
+  ASSERT_FALSE(walked.empty());
+  EXPECT_NEAR(walked.back().sample.evidence, 5.9, 1e-9);
+  EXPECT_NEAR(p.evidence(7), 5.9, 1e-9);
+  EXPECT_EQ(p.evidence(99), 0.0);
+  NegativeRules rules;
+  rules.still_radius = 0.1;
+  TrajectoryExpert n(rules, 600);
+  std::vector<Emitted> still;
+  for (std::size_t k = 0; k < 80; ++k) {
+    const auto out = step(n, k, {{4, testing::swaying_entry(k, 0.001)}});
+    still.insert(still.end(), out.begin(), out.end());
+  }
+  ASSERT_FALSE(still.empty());
+  EXPECT_NEAR(still.back().sample.evidence, 7.9, 1e-9);  // watched still since its birth at frame 0
+  TrajectoryExpert strayed(rules, 600);
+  for (std::size_t k = 0; k < 80; ++k) {
+    TrackEntry e = testing::swaying_entry(k, 0.001);
+    if (k < 5) e.x -= 0.5;  // came from half a metre away
+    step(strayed, k, {{4, e}});
+  }
+  EXPECT_EQ(strayed.evidence(4), 0.0);
 }
 
 TEST(TrajectoryExpert, CoastingAddsNothingAndATrackThatEndsOrVanishesIsForgotten) {

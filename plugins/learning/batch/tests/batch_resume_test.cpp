@@ -145,7 +145,7 @@ TEST(BatchLearnerResume, ARunWithoutResumeStartsAfresh) {
   EXPECT_TRUE(m["resumed"].is_null());
   EXPECT_EQ(read_text(dir / "samples/learner.libsvm"), "+1 1:1 2:0\n");
   EXPECT_EQ(read_text(dir / "samples/learner.origins.csv"),
-            "frame,port,sequence,cluster,track,expert\n1,positive,1,0,-1,hand\n");
+            "frame,port,sequence,cluster,track,evidence,expert\n1,positive,1,0,-1,0,hand\n");
   EXPECT_EQ(read_text(dir / "samples/learner_rounds.json"), "[]\n");
 }
 

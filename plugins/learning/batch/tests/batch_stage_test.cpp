@@ -129,8 +129,8 @@ TEST(BatchLearner, RecordsEverySampleAndEveryRoundInItsOutputFolder) {
   EXPECT_EQ(m["rounds"].size(), 1u);
   // Line for line, where each sample came from: the frame and input it arrived on, then its origin.
   EXPECT_EQ(testing::read_text(dir / "samples/learner.origins.csv"),
-            "frame,port,sequence,cluster,track,expert\n1,initial,1,0,-1,hand\n1,initial,1,1,-1,hand\n"
-            "1,initial,1,2,-1,hand\n1,initial,1,3,-1,hand\n2,negative,2,0,-1,hand\n3,positive,3,0,-1,hand\n");
+            "frame,port,sequence,cluster,track,evidence,expert\n1,initial,1,0,-1,0,hand\n1,initial,1,1,-1,0,hand\n"
+            "1,initial,1,2,-1,0,hand\n1,initial,1,3,-1,0,hand\n2,negative,2,0,-1,0,hand\n3,positive,3,0,-1,0,hand\n");
 }
 
 // Writes a seed file of `positives` and `negatives` rows of dimension 2.

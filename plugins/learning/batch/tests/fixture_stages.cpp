@@ -2,7 +2,9 @@
 // can see what learning.batch published and in which frame it became visible; the other trains
 // nothing but publishes a model of each new set's round a fixed number of frames later.
 
+#include <algorithm>
 #include <optional>
+#include <vector>
 
 #include "pnlidar/plugin.h"
 #include "pnlidar/types/model.h"
@@ -46,12 +48,16 @@ class SlowTrainer : public Stage {
         .category(Category::Utility);
     c.reads<TrainingSet>("training_set");
     c.publishes<ClassifierModel>("model");
+    c.publishes<ModelVerdict>("gate");
     c.param<std::int64_t>("delay", 3).at_least(0);
+    c.param("refuse_rounds", std::vector<std::int64_t>{}).doc("rounds whose model the gate refuses");
   }
   void open(StageContext& ctx, const Params& p) override {
     set_ = ctx.resource<TrainingSet>("training_set");
     model_ = ctx.resource<ClassifierModel>("model");
     delay_ = std::uint64_t(p.get<std::int64_t>("delay"));
+    gate_ = ctx.resource<ModelVerdict>("gate");
+    refuse_ = p.get<std::vector<std::int64_t>>("refuse_rounds");
   }
   void process(FrameContext&) override {
     ++frame_;
@@ -60,7 +66,12 @@ class SlowTrainer : public Stage {
       pending_ = std::int64_t(set_.get()->round), due_ = frame_ + delay_;
     }
     if (pending_ && frame_ >= due_) {
-      model_.publish(std::make_shared<RoundModel>(*pending_));
+      auto verdict = std::make_shared<ModelVerdict>();
+      verdict->round = *pending_;
+      verdict->candidate = std::make_shared<RoundModel>(*pending_);
+      verdict->accepted = std::find(refuse_.begin(), refuse_.end(), *pending_) == refuse_.end();
+      if (verdict->accepted) model_.publish(verdict->candidate);
+      gate_.publish(verdict);
       pending_.reset();
     }
   }
@@ -68,6 +79,8 @@ class SlowTrainer : public Stage {
  private:
   Resource<TrainingSet> set_;
   Resource<ClassifierModel> model_;
+  Resource<ModelVerdict> gate_;
+  std::vector<std::int64_t> refuse_;
   std::uint64_t seen_ = 0, delay_ = 0, frame_ = 0, due_ = 0;
   std::optional<std::int64_t> pending_;
 };

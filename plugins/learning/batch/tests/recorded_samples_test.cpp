@@ -60,10 +60,11 @@ std::string all(const std::vector<std::string>& warnings) {
 
 TEST(OriginsFile, WritesAHeaderAndOneLinePerRowAndReadsThemBack) {
   std::string text = origins_header();
-  append_origin(text, {12, "positive", 10, 4, 77, "p, from tracks"});
+  append_origin(text, {12, "positive", 10, 4, 77, "p, from tracks", 61.3f});
   append_origin(text, {-1, "file", 0, -1, -1, "file"});
   EXPECT_EQ(text,
-            "frame,port,sequence,cluster,track,expert\n12,positive,10,4,77,p, from tracks\n-1,file,0,-1,-1,file\n");
+            "frame,port,sequence,cluster,track,evidence,expert\n12,positive,10,4,77,61.3,p, from tracks\n"
+            "-1,file,0,-1,-1,0,file\n");
   const auto back = parse_origins(text, "o.csv");
   ASSERT_EQ(back.size(), 2u);
   EXPECT_EQ(back[0].frame, 12);
@@ -72,12 +73,24 @@ TEST(OriginsFile, WritesAHeaderAndOneLinePerRowAndReadsThemBack) {
   EXPECT_EQ(back[0].cluster, 4);
   EXPECT_EQ(back[0].track, 77);
   EXPECT_EQ(back[0].expert, "p, from tracks");  // the last column may hold commas
+  EXPECT_EQ(back[0].evidence, 61.3f);             // bit for bit
   EXPECT_EQ(back[1].frame, -1);
+  EXPECT_EQ(back[1].evidence, 0.0f);
   EXPECT_EQ(origins_path("/x/learner.libsvm"), fs::path("/x/learner.origins.csv"));
   EXPECT_TRUE(parse_origins("", "o.csv").empty());
   std::string bad;
   EXPECT_THROW(append_origin(bad, {1, "a,b", 0, -1, -1, "x"}), std::runtime_error);
   EXPECT_THROW(append_origin(bad, {1, "p", 0, -1, -1, "x\ny"}), std::runtime_error);
+  EXPECT_THROW(append_origin(bad, {1, "p", 0, -1, -1, "x", -1.0f}), std::runtime_error);
+}
+
+TEST(OriginsFile, ReadsFilesOfEarlierVersionsWithoutTheEvidenceColumn) {
+  const auto back =
+      parse_origins("frame,port,sequence,cluster,track,expert\n12,positive,10,4,77,p, from tracks\n", "o.csv");
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(back[0].track, 77);
+  EXPECT_EQ(back[0].evidence, 0.0f);
+  EXPECT_EQ(back[0].expert, "p, from tracks");
 }
 
 TEST(OriginsFile, NamesTheFileAndLineOfABadLine) {
@@ -90,16 +103,18 @@ TEST(OriginsFile, NamesTheFileAndLineOfABadLine) {
     return std::string("no error");
   };
   EXPECT_EQ(error("frame,port\n"),
-            "o.csv:1: expected the header 'frame,port,sequence,cluster,track,expert', found 'frame,port'");
+            "o.csv:1: expected the header 'frame,port,sequence,cluster,track,evidence,expert', found 'frame,port'");
   const std::string h = origins_header();
-  EXPECT_EQ(error(h + "1,p,1,0,-1,t\n1,p,1,0\n"),
-            "o.csv:3: has 4 of the 6 columns (frame,port,sequence,cluster,track,expert)");
-  EXPECT_EQ(error(h + "x,p,1,0,-1,t\n"), "o.csv:2: frame 'x' is not an integer of at least -1");
-  EXPECT_EQ(error(h + "1,p,-3,0,-1,t\n"), "o.csv:2: sequence '-3' is not an integer of at least 0");
-  EXPECT_EQ(error(h + "1,p,3,-2,-1,t\n"), "o.csv:2: cluster '-2' is not an integer of at least -1");
-  EXPECT_EQ(error(h + "1,,3,0,-1,t\n"), "o.csv:2: the port is empty");
+  EXPECT_EQ(error(h + "1,p,1,0,-1,0,t\n1,p,1,0\n"),
+            "o.csv:3: has 4 of the 7 columns (frame,port,sequence,cluster,track,evidence,expert)");
+  EXPECT_EQ(error(h + "x,p,1,0,-1,0,t\n"), "o.csv:2: frame 'x' is not an integer of at least -1");
+  EXPECT_EQ(error(h + "1,p,-3,0,-1,0,t\n"), "o.csv:2: sequence '-3' is not an integer of at least 0");
+  EXPECT_EQ(error(h + "1,p,3,-2,-1,0,t\n"), "o.csv:2: cluster '-2' is not an integer of at least -1");
+  EXPECT_EQ(error(h + "1,,3,0,-1,0,t\n"), "o.csv:2: the port is empty");
+  EXPECT_EQ(error(h + "1,p,3,0,-1,nan,t\n"), "o.csv:2: evidence 'nan' is not a number of seconds >= 0");
+  EXPECT_EQ(error(h + "1,p,3,0,-1,-2,t\n"), "o.csv:2: evidence '-2' is not a number of seconds >= 0");
   // Without drop_torn_tail a last line without its newline is read, and refused when it is short.
-  EXPECT_EQ(error(h + "1,p,3"), "o.csv:2: has 3 of the 6 columns (frame,port,sequence,cluster,track,expert)");
+  EXPECT_EQ(error(h + "1,p,3"), "o.csv:2: has 3 of the 7 columns (frame,port,sequence,cluster,track,evidence,expert)");
   TornTail torn;
   EXPECT_TRUE(parse_origins(h + "1,p,3", "o.csv", {.drop_torn_tail = true}, &torn).empty());
   EXPECT_EQ(torn.line, 2u);

@@ -1,6 +1,7 @@
 // The origins file beside a sample file, and reading both back after a run that was killed.
 
 #include <charconv>
+#include <cmath>
 #include <stdexcept>
 
 #include "pnlidar/learning/sample_files.h"
@@ -10,7 +11,8 @@ namespace pnlidar::sample_files {
 
 namespace {
 
-constexpr std::string_view kHeader = "frame,port,sequence,cluster,track,expert";
+constexpr std::string_view kHeader = "frame,port,sequence,cluster,track,evidence,expert";
+constexpr std::string_view kHeaderWithoutEvidence = "frame,port,sequence,cluster,track,expert";
 
 template <class Int>
 Int field(std::string_view text, const char* name, Int lowest, const std::string& where, std::size_t line) {
@@ -20,6 +22,14 @@ Int field(std::string_view text, const char* name, Int lowest, const std::string
     detail::bad_line(
         where, line,
         std::string(name) + " '" + std::string(text) + "' is not an integer of at least " + std::to_string(lowest));
+  return v;
+}
+
+float evidence_field(std::string_view text, const std::string& where, std::size_t line) {
+  float v = 0;
+  auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || p != text.data() + text.size() || !std::isfinite(v) || v < 0)
+    detail::bad_line(where, line, "evidence '" + std::string(text) + "' is not a number of seconds >= 0");
   return v;
 }
 
@@ -49,6 +59,11 @@ void append_origin(std::string& out, const Origin& o) {
   out += ',';
   out += std::to_string(o.track);
   out += ',';
+  if (!std::isfinite(o.evidence) || o.evidence < 0)
+    throw std::runtime_error("sample origin: evidence " + std::to_string(o.evidence) + " is not a finite number >= 0");
+  char number[32];
+  out.append(number, std::to_chars(number, number + sizeof number, o.evidence).ptr);  // reads back bit for bit
+  out += ',';
   out += o.expert;
   out += '\n';
 }
@@ -64,25 +79,29 @@ std::vector<Origin> parse_origins(std::string_view text, const std::string& wher
   std::vector<Origin> out;
   detail::cut_torn_tail(text, options, torn);
   bool header_seen = false;
+  int columns = 7;
   detail::for_each_line(text, [&](std::size_t line, std::string_view rest) {
     if (!has_content(rest)) return;
     if (!header_seen) {
-      if (rest != kHeader)
+      if (rest == kHeaderWithoutEvidence)
+        columns = 6;
+      else if (rest != kHeader)
         detail::bad_line(where, line,
                          "expected the header '" + std::string(kHeader) + "', found '" + std::string(rest) + "'");
       header_seen = true;
       return;
     }
-    std::string_view cells[6];
-    for (int c = 0; c < 5; ++c) {
+    std::string_view cells[7];
+    for (int c = 0; c + 1 < columns; ++c) {
       const std::size_t comma = rest.find(',');
       if (comma == std::string_view::npos)
         detail::bad_line(where, line,
-                         "has " + std::to_string(c + 1) + " of the 6 columns (" + std::string(kHeader) + ")");
+                         "has " + std::to_string(c + 1) + " of the " + std::to_string(columns) + " columns (" +
+                             std::string(columns == 7 ? kHeader : kHeaderWithoutEvidence) + ")");
       cells[c] = rest.substr(0, comma);
       rest.remove_prefix(comma + 1);
     }
-    cells[5] = rest;  // the expert may hold commas
+    cells[columns - 1] = rest;  // the expert may hold commas
     Origin o;
     o.frame = field<std::int64_t>(cells[0], "frame", -1, where, line);
     if (cells[1].empty()) detail::bad_line(where, line, "the port is empty");
@@ -90,7 +109,8 @@ std::vector<Origin> parse_origins(std::string_view text, const std::string& wher
     o.sequence = field<std::uint64_t>(cells[2], "sequence", 0, where, line);
     o.cluster = field<std::int32_t>(cells[3], "cluster", -1, where, line);
     o.track = field<std::int64_t>(cells[4], "track", -1, where, line);
-    o.expert = std::string(cells[5]);
+    if (columns == 7) o.evidence = evidence_field(cells[5], where, line);
+    o.expert = std::string(cells[columns - 1]);
     out.push_back(std::move(o));
   });
   return out;

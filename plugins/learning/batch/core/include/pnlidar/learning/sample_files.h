@@ -64,7 +64,8 @@ SampleTable parse_rows(std::string_view text, const Sidecar& about, const std::s
 SampleTable read(const std::filesystem::path& file, const ReadOptions& options = {}, TornTail* torn = nullptr);
 
 // Where each row of a sample file came from: "<stem>.origins.csv" beside "<stem>.libsvm", one line
-// per row in the same order, after the header line "frame,port,sequence,cluster,track,expert".
+// per row in the same order, after the header line "frame,port,sequence,cluster,track,evidence,expert"
+// (files of earlier versions, without the evidence column, read with evidence 0).
 struct Origin {
   std::int64_t frame = -1;     // the frame (header sequence) of the batch it arrived in; -1: not from a frame
   std::string port;            // the learner's input it arrived on ("file": a seed file)
@@ -72,6 +73,7 @@ struct Origin {
   std::int32_t cluster = -1;   // -1: unknown
   std::int64_t track = -1;     // -1: none
   std::string expert;          // may hold commas (the last column), never a line break
+  float evidence = 0;          // s of consistent evidence behind the label (SampleOrigin::evidence)
 };
 
 std::filesystem::path origins_path(const std::filesystem::path& file);
