@@ -45,6 +45,11 @@ add_test(NAME cli.resume
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/resume_test.sh" "$<TARGET_FILE:pnlidar>" "${PROJECT_SOURCE_DIR}"
                  "${CMAKE_CURRENT_BINARY_DIR}/resume")
 set_tests_properties(cli.resume PROPERTIES TIMEOUT 60)
+# eval.learning's rounds across `run --resume`: every round of the whole run reported.
+add_test(NAME cli.learning_resume
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/learning_resume_test.sh" "$<TARGET_FILE:pnlidar>"
+                 "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/learning_resume")
+set_tests_properties(cli.learning_resume PROPERTIES TIMEOUT 120)
 
 # The segmentation report tool on real (short) runs.
 add_test(NAME tools.segmentation_report

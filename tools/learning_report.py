@@ -51,11 +51,28 @@ def rounds(path):
     _, found = learning_stages(path)
     for name, m in found:
         print(f"{os.path.basename(os.path.normpath(path))}: {name}")
-        head = ["round", "positives", "negatives", "P+", "R+", "P-", "R-", "lambda1", "lambda2", "AP", "F1"]
+        head = ["round", "positives", "negatives", "P+", "R+", "P-", "R-", "lambda1", "lambda2", "AP", "F1", "gate"]
         rows = [[str(r.get("round")), str(r.get("positives")), str(r.get("negatives")), num(r.get("p_precision")),
                  num(r.get("p_recall")), num(r.get("n_precision")), num(r.get("n_recall")), num(r.get("lambda1")),
-                 num(r.get("lambda2")), num(r.get("ap")), num(r.get("f1"))] for r in m.get("rounds", [])]
+                 num(r.get("lambda2")), num(r.get("ap")), num(r.get("f1")), gate(r)] for r in m.get("rounds", [])]
         print_table(head, rows)
+
+
+def gate(r):
+    """The classifier's decision on the round's model, with both validation scores when it judged."""
+    if r.get("accepted") is None:
+        return "-"
+    word = "used" if r["accepted"] else "REFUSED"
+    old, new = r.get("gate_score_old"), r.get("gate_score_new")
+    if old is None or new is None:
+        return f"{word} ({r.get('gate_reason')})"
+    return f"{word} ({old:.4f} -> {new:.4f})"
+
+
+def in_use_at_end(m):
+    """The last scored round whose model was used (a refused one never classified a frame)."""
+    used = [r for r in scored_rounds(m) if r.get("accepted") is not False]
+    return used[-1] if used else None
 
 
 def learner_quota(run):
@@ -140,7 +157,10 @@ def summary(path):
         if len(done) < 2:
             print(f"{name}: fewer than two rounds were scored; nothing to compare")
             continue
-        first, last = done[0], done[-1]
+        first, last = done[0], in_use_at_end(m)
+        refused = sum(1 for r in done if r.get("accepted") is False)
+        if refused:
+            print(f"\n{name}: the gate refused {refused} of {len(done)} rounds' models (their AP is shown all the same)")
         gain = last["ap"] - first["ap"]
         verdict = "beats" if gain > 0 else "falls short of"
         print(f"\n{name}: the final classifier (round {last['round']}, {last.get('positives')} + "

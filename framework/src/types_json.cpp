@@ -122,6 +122,12 @@ nlohmann::json ModelVerdict::to_json() const {
           {"round_in_use", round_in_use}};
 }
 
+nlohmann::json EarlierModels::to_json() const {
+  nlohmann::json rounds = nlohmann::json::array();
+  for (const auto& m : models) rounds.push_back(m ? nlohmann::json(m->round) : nlohmann::json(nullptr));
+  return {{"type", std::string(kTypeName)}, {"rounds", rounds}};
+}
+
 nlohmann::json TrackList::to_json() const {
   nlohmann::json live = nlohmann::json::array();
   for (const auto& t : tracks) {

@@ -17,8 +17,10 @@ test "$(wc -l < "$work/online/learning_samples.csv")" -gt 20
 summary=$(/usr/bin/python3 "$root/tools/learning_report.py" summary "$work/online")
 echo "$summary"
 # Round 0 is the 5 + 5 hand labels; rounds 1 and 2 each added at least 10 + 10 (the experts
-# give a trajectory's samples at once, so a round may take more), and each was scored.
-grep -Eq "^0 +5 +5 .* [01]\.[0-9]{3} +[01]\.[0-9]{3} *$" <<<"$summary"
+# give a trajectory's samples at once, so a round may take more), and each was scored; without
+# validation samples the gate used every model.
+grep -Eq "^0 +5 +5 .* [01]\.[0-9]{3} +[01]\.[0-9]{3} +used \(no validation samples of both classes\) *$" <<<"$summary"
+grep -Eq "^2 .* used \(no validation samples of both classes\) *$" <<<"$summary"
 p1=$(awk '$1 == "1" {print $2}' <<<"$summary"); p2=$(awk '$1 == "2" {print $2}' <<<"$summary")
 test "$p1" -ge 15 && test "$p2" -ge $((p1 + 10)) || { echo "rounds 1 and 2 have $p1 and $p2 positives"; exit 1; }
 grep -Eq "the final classifier \(round 2, $p2 \+ [0-9]+ samples\) (beats|falls short of) the initial one \(round 0, 5 \+ 5 labelled by hand\) by [0-9.]+ AP" <<<"$summary"

@@ -42,6 +42,7 @@ classify::GridSpec grid_spec(const Params& p) {
   spec.log2_c = classify::grid_range(c.at(0), c.at(1), c.at(2));
   spec.log2_gamma = classify::grid_range(g.at(0), g.at(1), g.at(2));
   spec.folds = p.get<int>("grid_folds");
+  spec.by_group = p.get<std::string>("grid_folds_by") == "track";
   spec.score = p.get<std::string>("grid_score") == "ap" ? classify::GridScore::AveragePrecision
                                                         : classify::GridScore::Accuracy;
   spec.threads = p.get<int>("grid_threads");
@@ -73,13 +74,14 @@ class SvmBackend final : public classifiers::ClassifierBackend {
     if (grid_ && !grid) facts["grid_skipped"] = fmt::format("{} rows in the smaller class, below grid_min_samples", smaller);
     if (grid) {
       const classify::GridResult g = classify::grid_search(*problem, params, spec_, classify::mix_seed(rows.seed, 1),
-                                                           [&] { return stop.stop_requested(); });
+                                                           [&] { return stop.stop_requested(); }, rows.groups);
       params.C = g.C;
       params.gamma = g.gamma;
       facts["cv_accuracy"] = g.accuracy;
       facts["cv_average_precision"] = g.average_precision;
       facts["grid_score"] = spec_.score == classify::GridScore::Accuracy ? "accuracy" : "ap";
       facts["cv_folds"] = spec_.folds;
+      facts["cv_folds_by"] = spec_.by_group && !rows.groups.empty() ? "track" : "sample";
       facts["grid_cells"] = g.cells.size();
     }
     const classify::LibsvmModel trained = classify::train_libsvm(problem, params, true, classify::mix_seed(rows.seed, 2));
@@ -124,6 +126,10 @@ class SvmStage : public classifiers::ClassifierStage {
     c.param("grid_score", "accuracy").choices({"accuracy", "ap"})
         .doc("what picks the grid's cell: accuracy (grid.py's) or ap, the average precision of the held-out "
              "decision values, which on easy rows does not leave the choice to a handful of samples");
+    c.param("grid_folds_by", "sample").choices({"sample", "track"})
+        .doc("how the grid's folds are drawn: sample, each row on its own (grid.py); track, every sample of one "
+             "track in one fold (rows of no track each on their own), so that the many near-copies an expert takes "
+             "from one object do not let the cross validation reward memorising them");
     c.param<std::int64_t>("grid_folds", 5).range(2, 20).doc("cross-validation folds of the grid search");
     c.param<std::int64_t>("grid_threads", 2).range(1, 64)
         .doc("threads of the grid search, inside the training task");

@@ -9,6 +9,7 @@ target_link_libraries(pnlidar_learning_eval_core PUBLIC pnlidar::classification_
 pnlidar_core_library(pnlidar_learning_eval_core)
 
 pnlidar_add_plugin(eval_learning SOURCES learning_stage.cpp learning_contract.cpp learning_report.cpp
+                   learning_state.cpp
                    LIBRARIES pnlidar_learning_eval_core pnlidar::classification_stage_support)
 
 if(PNLIDAR_BUILD_TESTS)

@@ -20,6 +20,7 @@ void declare_learning_evaluator(Contract& c) {
   c.input<SampleBatch>("n_samples", "the N-expert's samples (origins: sequence and cluster)").optional_port();
   c.reads<ClassifierModel>("model", "each new model is scored on the held-out frames");
   c.reads<TrainingSet>("training_set", "the samples each round was trained on");
+  c.reads<EarlierModels>("earlier_models", "resumed runs: the models of the rounds before the restart, scored too");
   c.reads<ModelVerdict>("gate", "the classifier's decision on each round's model: a model it did not use is scored too");
   c.param<std::vector<std::string>>("classes", {"pedestrian"}).doc("truth classes that are humans");
   c.param<std::vector<std::string>>("ignore_classes", {"group"})

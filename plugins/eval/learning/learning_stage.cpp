@@ -17,6 +17,7 @@
 #include "held_out_set.h"
 #include "learning_contract.h"
 #include "learning_report.h"
+#include "learning_state.h"
 #include "pnlidar/executor.h"
 #include "pnlidar/plugin.h"
 #include "pnlidar/types/detections.h"
@@ -71,11 +72,17 @@ class LearningEvaluator : public Stage {
     model_ = ctx.resource<ClassifierModel>("model");
     training_ = ctx.resource<TrainingSet>("training_set");
     gate_ = ctx.resource<ModelVerdict>("gate");
+    earlier_ = ctx.resource<EarlierModels>("earlier_models");
+    if (!output_dir_.empty()) {
+      state_path_ = output_dir_ / fmt::format("{}_state.json", name_);
+      if (ctx.resuming()) restore_state(ctx);
+    }
     if (has_test_) plan_test_set(ctx);
     if (p.get<bool>("sample_log") && !output_dir_.empty()) open_sample_log(ctx);
   }
 
   void process(FrameContext& f) override {
+    note_earlier_models();
     note_training_set();
     const auto& det = f.in<Detections>("detections");
     const auto& truth = f.in<GroundTruth>("truth");
@@ -88,13 +95,19 @@ class LearningEvaluator : public Stage {
     ++frames_;
     const bool test_frame = in_test_range(seq);
     if (!test_frame && held_out_.frames() > 0) test_complete_ = true;  // the held-out segment comes first
-    label_clusters(det, truth, !test_frame || count_test_frames_);
+    // A resumed run replays the frames the earlier one counted: they are remembered, not counted again.
+    const bool counted_before = replayed_until_ && seq <= *replayed_until_;
+    label_clusters(det, truth, !counted_before && (!test_frame || count_test_frames_));
     if (test_frame) store_test_frame(f, det, truth);
-    check_samples(f, "p_samples", det.model_round);
-    check_samples(f, "n_samples", det.model_round);
+    if (!counted_before) {
+      check_samples(f, "p_samples", det.model_round);
+      check_samples(f, "n_samples", det.model_round);
+      until_ = seq;
+    }
     note_model();
     note_verdict();
     if (test_complete_) score_pending_models(f.stage());
+    if (!state_path_.empty() && ++frames_since_saved_ >= kSaveEvery) save_state();
   }
 
   void close(StageContext& ctx) override {
@@ -109,6 +122,7 @@ class LearningEvaluator : public Stage {
     }
     if (sample_log_.is_open()) sample_log_.close();
     if (output_dir_.empty()) return;
+    save_state();
     for (const auto& [round, r] : rounds_)
       if (r.test)
         write_file_atomically(output_dir_ / fmt::format("{}_round_{}_pr.csv", name_, round),
@@ -123,6 +137,8 @@ class LearningEvaluator : public Stage {
     test_complete_ = false;
     frames_ = late_test_frames_ = samples_on_test_frames_ = models_scored_ = 0;
     scoring_ms_total_ = scoring_ms_max_ = 0;
+    replayed_until_.reset();
+    until_ = 0;
     // Resource values already seen stay seen: only models published after the reset are scored.
   }
 
@@ -328,7 +344,50 @@ class LearningEvaluator : public Stage {
     const auto model = model_.get();
     if (!model) return;
     rounds_[model->round].model = {std::string(model->family()), model->positives, model->negatives};
-    if (has_test_) pending_.push_back(model);
+    if (has_test_) queue_for_scoring(model);
+  }
+
+  // Resumed: the models of the rounds before the restart, to be scored on the held-out frames too.
+  void note_earlier_models() {
+    if (!earlier_ || earlier_.version() == earlier_version_) return;
+    earlier_version_ = earlier_.version();
+    const auto earlier = earlier_.get();
+    if (!earlier) return;
+    for (const auto& m : earlier->models) {
+      if (!m) continue;
+      eval::RoundRecord& r = rounds_[m->round];
+      if (!r.model) r.model = {std::string(m->family()), m->positives, m->negatives};
+      if (has_test_) queue_for_scoring(m);
+    }
+  }
+
+  void queue_for_scoring(const std::shared_ptr<const ClassifierModel>& m) {
+    if (rounds_[m->round].test) return;
+    for (const auto& p : pending_)
+      if (p->round == m->round) return;
+    pending_.push_back(m);
+  }
+
+  void restore_state(StageContext& ctx) {
+    if (!std::filesystem::exists(state_path_)) return;
+    eval::LearningState state;
+    try {
+      std::ifstream in(state_path_);
+      state = eval::parse_state(nlohmann::json::parse(in), state_path_.string());
+    } catch (const nlohmann::json::exception& e) {
+      throw std::runtime_error(fmt::format("{}: {}", state_path_.string(), e.what()));
+    }
+    rounds_ = std::move(state.rounds);
+    replayed_until_ = until_ = state.until;
+    ctx.log().info("resumed the counts of {} rounds up to frame {} from {}", rounds_.size(), state.until,
+                   state_path_.string());
+  }
+
+  // Written every kSaveEvery frames and at close, through a temporary file: a kill loses at most
+  // the counts of those frames, which the resumed run counts instead.
+  void save_state() {
+    frames_since_saved_ = 0;
+    write_file_atomically(state_path_, eval::state_json(until_, rounds_).dump() + "\n");
   }
 
   void note_verdict() {
@@ -339,7 +398,7 @@ class LearningEvaluator : public Stage {
     rounds_[v->round].gate = eval::GateFacts{v->accepted, v->reason, v->score_old, v->score_new};
     if (!v->accepted && v->candidate) {
       rounds_[v->round].model = {std::string(v->candidate->family()), v->candidate->positives, v->candidate->negatives};
-      if (has_test_) pending_.push_back(v->candidate);
+      if (has_test_) queue_for_scoring(v->candidate);
     }
   }
 
@@ -389,7 +448,12 @@ class LearningEvaluator : public Stage {
   Resource<ClassifierModel> model_;
   Resource<TrainingSet> training_;
   Resource<ModelVerdict> gate_;
-  std::uint64_t model_version_ = 0, training_version_ = 0, gate_version_ = 0;
+  Resource<EarlierModels> earlier_;
+  std::uint64_t model_version_ = 0, training_version_ = 0, gate_version_ = 0, earlier_version_ = 0;
+  std::filesystem::path state_path_;  // empty: no output folder
+  static constexpr std::uint64_t kSaveEvery = 10;
+  std::uint64_t frames_since_saved_ = 0, until_ = 0;
+  std::optional<std::uint64_t> replayed_until_;  // resumed: the last frame the earlier run counted
   std::vector<std::shared_ptr<const ClassifierModel>> pending_;  // new models waiting for the held-out set
   std::uint64_t frames_ = 0, late_test_frames_ = 0, samples_on_test_frames_ = 0, models_scored_ = 0;
   double scoring_ms_total_ = 0, scoring_ms_max_ = 0;

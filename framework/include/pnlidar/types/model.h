@@ -7,6 +7,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -51,6 +52,15 @@ struct PNLIDAR_API ModelVerdict : Payload {
   std::uint64_t validation_positives = 0, validation_negatives = 0;
   std::int64_t round_in_use = -1;  // the round of the model in use after the decision
   std::shared_ptr<const ClassifierModel> candidate;  // the model judged, used or not
+};
+
+// The models a classifier trained in the earlier run that this one resumes (`run --resume`),
+// read back from its saved round files, oldest round first: so that evaluators can still score
+// the rounds before the restart.
+struct PNLIDAR_API EarlierModels : Payload {
+  PNLIDAR_PAYLOAD("pnlidar.EarlierModels");
+  nlohmann::json to_json() const override;
+  std::vector<std::shared_ptr<const ClassifierModel>> models;
 };
 
 }  // namespace pnlidar

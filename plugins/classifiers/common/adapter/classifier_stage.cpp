@@ -28,6 +28,8 @@ void declare_classifier(Contract& c, std::string doc) {
                        "P(human) and the decision for every row (NaN and not human while there is no model)");
   c.reads<TrainingSet>("training_set", "each new set is trained on; its model replaces the current one when ready");
   c.publishes<ClassifierModel>("model", "every model this stage loads or uses, for learners and evaluators");
+  c.publishes<EarlierModels>("earlier_models", "resumed runs: the models the earlier run trained, read back from "
+                                                "its round files, for evaluators to score too");
   c.publishes<ModelVerdict>("gate", "the decision on every model trained from a training set: used or not, with "
                                     "both models' scores on the set's validation samples");
   c.path("model").doc("a model file (pnlidar.model/v1) to load at open; empty: none");
@@ -205,6 +207,20 @@ struct ClassifierStage::State {
     return *v;
   }
 
+  // Every round file of the earlier run. One that cannot be read is left out with a warning: it
+  // only costs that round's report, never the run.
+  void publish_earlier_models(StageContext& ctx) {
+    auto earlier = std::make_shared<EarlierModels>();
+    for (const auto& [round, file] : shared->saver.round_files()) {
+      try {
+        earlier->models.push_back(load_model_file(*backend, file));
+      } catch (const std::exception& e) {
+        shared->log.warn("the earlier run's model of round {} is left out of its report: {}", round, e.what());
+      }
+    }
+    ctx.resource<EarlierModels>("earlier_models").publish(std::move(earlier));
+  }
+
   void install_finished(std::uint64_t frame) {
     while (!jobs.empty() && jobs.front().handle.done()) {
       finish(jobs.front(), frame);
@@ -275,8 +291,12 @@ struct ClassifierStage::State {
             return;
           }
           try {
+            std::vector<std::int64_t> groups;
+            if (set->origins.size() == set->rows())
+              for (std::size_t k = 0; k < set->rows(); ++k)  // a row of no track is an object of its own
+                groups.push_back(set->origins[k].track >= 0 ? set->origins[k].track : -1 - std::int64_t(k));
             TrainingSource src{"training set round " + std::to_string(set->round), set->signature, set->dimension,
-                               set->values, set->labels};
+                               set->values, set->labels, groups};
             TrainingResult t = train_model(*sh->backend, src, sh->balance, round_seed, std::int64_t(set->round), stop);
             result->record = round_record(*t.model, t.train_ms);
             if (sh->gate) {
@@ -359,6 +379,7 @@ void ClassifierStage::open(StageContext& ctx, const Params& p) {
     s.initial_source = "resumed:" + latest.string();
     s.shared->log.info("resumed from the model of round {} ({})", m->round, latest.string());
     s.use(m, s.initial_source);
+    s.publish_earlier_models(ctx);
   } else if (const std::string file = p.get<std::string>("model"); !file.empty()) {
     std::shared_ptr<ScaledModel> m;
     try {

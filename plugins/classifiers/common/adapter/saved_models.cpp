@@ -1,5 +1,6 @@
 #include "saved_models.h"
 
+#include <algorithm>
 #include <regex>
 
 #include "pnlidar/classify/model_file.h"
@@ -44,6 +45,21 @@ std::string ModelSaver::save_latest(const ScaledModel& model, std::uint64_t orde
     log_.warn("model of round {} not saved as {}: {}", model.round, latest_path().string(), e.what());
     return e.what();
   }
+}
+
+std::vector<std::pair<std::int64_t, std::filesystem::path>> ModelSaver::round_files() const {
+  std::vector<std::pair<std::int64_t, std::filesystem::path>> out;
+  std::error_code ec;
+  if (!enabled() || !std::filesystem::is_directory(dir_, ec)) return out;
+  static const std::regex saved(R"(round_(-?\d+)\.json)");
+  std::smatch match;
+  for (const auto& entry : std::filesystem::directory_iterator(dir_, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_regular_file(ec) && std::regex_match(name, match, saved))
+      out.emplace_back(std::stoll(match[1].str()), entry.path());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 void ModelSaver::remove_earlier_models() const {

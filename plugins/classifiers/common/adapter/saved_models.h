@@ -10,6 +10,8 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "pnlidar/classifiers/classifier_stage.h"
 #include "pnlidar/log.h"
@@ -37,6 +39,8 @@ class ModelSaver {
   // Only round_<k>.json (a model trained but not yet, or never, used), and only latest.json.
   std::string save_round(const ScaledModel& model);
   std::string save_latest(const ScaledModel& model, std::uint64_t order);
+  // The round_<k>.json files an earlier run left, by round.
+  std::vector<std::pair<std::int64_t, std::filesystem::path>> round_files() const;
   // A fresh run: removes the round_<k>.json and latest.json an earlier run left, so that resuming
   // this run never starts from a model of that one.
   void remove_earlier_models() const;

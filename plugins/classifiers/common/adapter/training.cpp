@@ -24,6 +24,9 @@ TrainingResult train_model(const ClassifierBackend& backend, const TrainingSourc
   }
   std::vector<float> raw;
   std::vector<std::int8_t> labels;
+  std::vector<std::int64_t> groups;
+  if (!source.groups.empty() && source.groups.size() != source.labels.size())
+    fail(std::to_string(source.groups.size()) + " groups for " + std::to_string(source.labels.size()) + " rows");
   raw.reserve(rows.size() * d);
   labels.reserve(rows.size());
   std::uint64_t positives = 0;
@@ -31,6 +34,7 @@ TrainingResult train_model(const ClassifierBackend& backend, const TrainingSourc
     raw.insert(raw.end(), source.values.begin() + std::ptrdiff_t(r) * d,
                source.values.begin() + (std::ptrdiff_t(r) + 1) * d);
     labels.push_back(source.labels[r]);
+    if (!source.groups.empty()) groups.push_back(source.groups[r]);
     positives += source.labels[r] > 0;
   }
   const std::uint64_t negatives = labels.size() - positives;
@@ -47,7 +51,7 @@ TrainingResult train_model(const ClassifierBackend& backend, const TrainingSourc
   scaling.apply(raw, scaled);
 
   const auto t0 = std::chrono::steady_clock::now();
-  TrainingRows input{scaled, labels, d, round, seed};
+  TrainingRows input{scaled, labels, d, round, seed, groups};
   std::shared_ptr<ScaledModel> model;
   try {
     model = backend.train(input, stop);

@@ -23,6 +23,7 @@ struct TrainingSource {
   std::uint32_t dimension = 0;
   std::span<const float> values;  // raw features, never modified
   std::span<const std::int8_t> labels;
+  std::span<const std::int64_t> groups = {};  // per row, or empty (TrainingRows::groups)
 };
 
 struct TrainingResult {

@@ -3,6 +3,8 @@
 #include "pnlidar/classify/average_precision.h"
 
 #include <algorithm>
+#include <array>
+#include <map>
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
@@ -149,6 +151,31 @@ std::vector<int> stratified_folds(const LibsvmProblem& problem, int folds, std::
   return fold;
 }
 
+std::vector<int> grouped_folds(const LibsvmProblem& problem, std::span<const std::int64_t> groups, int folds,
+                               std::uint64_t seed) {
+  if (folds < 2) throw std::invalid_argument("cross validation needs at least 2 folds");
+  if (groups.size() != problem.rows())
+    throw std::invalid_argument("grouped folds: " + std::to_string(groups.size()) + " groups for " +
+                                std::to_string(problem.rows()) + " rows");
+  std::map<std::int64_t, std::vector<std::uint32_t>> members;
+  for (std::size_t i = 0; i < problem.rows(); ++i) members[groups[i]].push_back(std::uint32_t(i));
+  std::vector<const std::vector<std::uint32_t>*> order;
+  for (const auto& [id, rows] : members) order.push_back(&rows);
+  std::mt19937_64 rng(seed);
+  for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[std::size_t(uniform_below(rng, i))]);
+  std::stable_sort(order.begin(), order.end(), [](auto* a, auto* b) { return a->size() > b->size(); });
+  std::vector<int> fold(problem.rows(), 0);
+  std::vector<std::array<std::size_t, 2>> filled(std::size_t(folds), {0, 0});  // [negatives, positives]
+  for (const auto* rows : order) {
+    const int cls = problem.label(rows->front()) > 0 ? 1 : 0;
+    const auto emptiest = std::min_element(filled.begin(), filled.end(),
+                                           [&](const auto& a, const auto& b) { return a[std::size_t(cls)] < b[std::size_t(cls)]; });
+    for (std::uint32_t r : *rows) fold[r] = int(emptiest - filled.begin());
+    (*emptiest)[std::size_t(cls)] += rows->size();
+  }
+  return fold;
+}
+
 std::vector<double> cross_validation_decisions(const LibsvmProblem& problem, const SvmParams& params,
                                                std::span<const int> folds, int fold_count) {
   silence_libsvm();
@@ -215,9 +242,10 @@ std::vector<double> grid_range(double begin, double end, double step) {
 }
 
 GridResult grid_search(const LibsvmProblem& problem, const SvmParams& base, const GridSpec& spec, std::uint64_t seed,
-                       const std::function<bool()>& stop) {
+                       const std::function<bool()>& stop, std::span<const std::int64_t> groups) {
   if (spec.log2_c.empty() || spec.log2_gamma.empty()) throw std::invalid_argument("grid search: an empty grid");
-  const std::vector<int> folds = stratified_folds(problem, spec.folds, seed);
+  const std::vector<int> folds = spec.by_group && !groups.empty() ? grouped_folds(problem, groups, spec.folds, seed)
+                                                                  : stratified_folds(problem, spec.folds, seed);
   GridResult result;
   for (double lc : spec.log2_c)
     for (double lg : spec.log2_gamma) result.cells.push_back({lc, lg, 0});

@@ -71,6 +71,12 @@ LibsvmModel train_libsvm(std::shared_ptr<const LibsvmProblem> problem, const Svm
 // The fold (0..folds-1) of every row: each class shuffled with `seed` and dealt round
 // robin, so every fold holds its share of both classes. The same for every grid cell.
 std::vector<int> stratified_folds(const LibsvmProblem& problem, int folds, std::uint64_t seed);
+// The same, but every row of one group (`groups[i]`, e.g. a track id) in one fold: the groups,
+// shuffled with `seed`, largest first, each to the fold with the fewest rows of its first row's
+// class. Near-copies of one object then never sit on both sides of a fold's split, and the
+// cross validation measures how well a model does on objects it has not seen.
+std::vector<int> grouped_folds(const LibsvmProblem& problem, std::span<const std::int64_t> groups, int folds,
+                               std::uint64_t seed);
 // Rows predicted right in a k-fold cross validation (LIBSVM's plain decision, no probability).
 std::uint32_t cross_validation_correct(const LibsvmProblem& problem, const SvmParams& params,
                                        std::span<const int> folds, int fold_count);
@@ -88,6 +94,7 @@ enum class GridScore { Accuracy, AveragePrecision };
 
 struct GridSpec {
   GridScore score = GridScore::Accuracy;
+  bool by_group = false;  // grouped_folds (with the problem's groups) instead of stratified_folds
   std::vector<double> log2_c = grid_range(-5, 15, 2);
   std::vector<double> log2_gamma = grid_range(3, -15, -2);
   int folds = 5;
@@ -112,7 +119,7 @@ struct GridResult {
 // whatever the threads' order). `stop` is polled between cells; when it returns true the
 // search throws std::runtime_error.
 GridResult grid_search(const LibsvmProblem& problem, const SvmParams& base, const GridSpec& spec, std::uint64_t seed,
-                       const std::function<bool()>& stop = {});
+                       const std::function<bool()>& stop = {}, std::span<const std::int64_t> groups = {});
 
 // svm_predict_probability's P(+1) for one scaled row: the reference the dense predictor
 // is tested and benchmarked against. Reuses its node buffer.

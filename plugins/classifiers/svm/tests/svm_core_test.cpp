@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+#include <set>
+
 #include <algorithm>
 #include <memory>
 
@@ -162,6 +165,32 @@ TEST(GridSearch, TiesGoToTheSmallerCThenTheSmallerGammaWhateverTheThreads) {
     EXPECT_EQ(g.gamma, 0.125);
     EXPECT_EQ(g.accuracy, 1.0);
   }
+}
+
+TEST(GridSearch, GroupedFoldsKeepEveryGroupInOneFoldAndBalanceTheClasses) {
+  // 12 groups of 5 rows: 6 positive groups and 6 negative ones, over 3 folds.
+  const Samples data = testing::gaussian_blobs(30, 30, 2, 3.0, 5);
+  const LibsvmProblem problem(data.values, data.labels, 2);
+  std::vector<std::int64_t> groups(problem.rows());
+  std::map<double, int> seen;
+  for (std::size_t i = 0; i < problem.rows(); ++i) {
+    const int k = seen[problem.label(i)]++;
+    groups[i] = (problem.label(i) > 0 ? 100 : 200) + k / 5;
+  }
+  const std::vector<int> folds = grouped_folds(problem, groups, 3, 7);
+  std::map<std::int64_t, std::set<int>> folds_of_group;
+  std::map<std::pair<int, double>, int> rows_of;
+  for (std::size_t i = 0; i < problem.rows(); ++i) {
+    folds_of_group[groups[i]].insert(folds[i]);
+    ++rows_of[{folds[i], problem.label(i)}];
+  }
+  for (const auto& [g, f] : folds_of_group) EXPECT_EQ(f.size(), 1u) << "group " << g;
+  for (int f = 0; f < 3; ++f) {
+    EXPECT_EQ((rows_of[{f, 1.0}]), 10) << "fold " << f;
+    EXPECT_EQ((rows_of[{f, -1.0}]), 10) << "fold " << f;
+  }
+  EXPECT_EQ(grouped_folds(problem, groups, 3, 7), folds);  // seeded
+  EXPECT_THROW(grouped_folds(problem, std::vector<std::int64_t>(3), 3, 7), std::invalid_argument);
 }
 
 TEST(GridSearch, StopsWhenAsked) {

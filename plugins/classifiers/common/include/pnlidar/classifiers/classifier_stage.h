@@ -31,6 +31,9 @@ struct TrainingRows {
   std::uint32_t dimension = 0;
   std::int64_t round = 0;
   std::uint64_t seed = 0;  // for every random choice of the family (folds, Platt's CV, ...)
+  // Per row, the object it was taken from (a track id; rows of none have ids of their own), so a
+  // cross validation can keep one object's near-copies in one fold. Empty: every row its own.
+  std::span<const std::int64_t> groups;
 };
 
 // A family's half of a classifier stage.
