@@ -33,6 +33,7 @@ tx::PositiveRules positive_rules_from(const Params& p) {
   r.require_human = p.get<bool>("require_human");
   r.per_cluster_variance = p.get<bool>("per_cluster_variance");
   r.carry_time = p.get<double>("carry_time");
+  r.max_height_change = p.get<double>("max_height_change");
   return r;
 }
 
@@ -60,6 +61,12 @@ void PositiveExpertStage::declare(Contract& c) {
       .doc("for this long after a track's last accepted judgement its new clusters are positives too, so that a "
            "person who walked and then stopped is learnt standing (0: only while the window is accepted, the "
            "paper)");
+  c.param<double>("max_height_change", 0.0)
+      .at_least(0)
+      .unit("m")
+      .doc("a cluster whose box height differs from the median of the track's buffered clusters by more than "
+           "this is no sample: a part of a person, or a person merged with what stood beside them (0: no such "
+           "test, the paper)");
 }
 
 template <>
@@ -179,6 +186,7 @@ nlohmann::json TrajectoryExpertStage<K>::metrics() const {
   if constexpr (K == ExpertKind::Positive) {
     m["failed"]["never_human"] = expert_->counters().failed_never_human;
     m["carried"] = expert_->counters().carried;
+    m["inconsistent_height"] = expert_->counters().inconsistent_height;
   }
   return m;
 }

@@ -83,6 +83,10 @@ tx::TrackEntry entry_of(const TrackPoint& p, const Detections& d) {
   e.cluster = p.cluster;
   e.probability = d.probability[std::size_t(p.cluster)];
   e.human = d.human[std::size_t(p.cluster)] != 0;
+  if (d.clusters && std::size_t(p.cluster) < d.clusters->boxes.size()) {
+    const Box3& box = d.clusters->boxes[std::size_t(p.cluster)];
+    e.height = box.max[2] - box.min[2];
+  }
   return e;
 }
 

@@ -22,6 +22,7 @@ struct TrackEntry {
   double var_x = 0, var_y = 0;  // position variances, m^2
   std::int32_t cluster = -1;   // index in that frame's cluster list
   float probability = std::numeric_limits<float>::quiet_NaN();  // P(human); NaN without a model
+  float height = 0;            // m: the cluster's box height (0: unknown)
   bool human = false;          // the classifier's decision
   bool emitted = false;        // already given out as a sample by this expert
 

@@ -80,6 +80,8 @@ void TrajectoryExpert::judge(std::int64_t id, Track& t) {
       rules_);
   t.accepted_now = v.accepted;
   if (!v.judged) return;
+  if (const auto* p = std::get_if<PositiveRules>(&rules_); p && p->max_height_change > 0)
+    median_height_ = median_height(t.ring);
   if (!v.accepted)
     t.accepted_since = -1;
   else if (t.accepted_since < 0)
@@ -117,10 +119,14 @@ bool TrajectoryExpert::offer(std::int64_t id, Track& t, std::size_t i) {
   }
   const bool take = std::visit(
       [&](const auto& r) {
-        if constexpr (std::is_same_v<std::decay_t<decltype(r)>, PositiveRules>)
-          return positive_sample(e, r);
-        else
+        if constexpr (std::is_same_v<std::decay_t<decltype(r)>, PositiveRules>) {
+          if (!positive_sample(e, r)) return false;
+          if (consistent_height(e, median_height_, r)) return true;
+          ++counters_.inconsistent_height;
+          return false;
+        } else {
           return negative_sample(e, r);
+        }
       },
       rules_);
   if (take) emit(id, t, i);

@@ -41,6 +41,7 @@ struct ExpertCounters {
   std::uint64_t failed_moved_since_birth = 0, failed_too_young = 0;
   std::uint64_t spaced_out = 0;  // entries of accepted stretches skipped by min_interval
   std::uint64_t carried = 0;     // P-expert: samples of tracks no longer accepted (carry_time)
+  std::uint64_t inconsistent_height = 0;  // P-expert: clusters refused by max_height_change
   std::uint64_t samples = 0;
   std::uint64_t dropped_entries = 0;  // oldest entries dropped by the max_entries cap
 };
@@ -110,6 +111,7 @@ class TrajectoryExpert {
   std::uint64_t frame_ = 0;
   std::map<std::int64_t, Track> tracks_;  // ordered: samples come out in a fixed order
   std::vector<EntryRing> spare_rings_;    // storage of forgotten tracks, for the next ones
+  double median_height_ = 0;  // P-expert: of the track being judged (max_height_change)
   std::vector<ExpertSample> samples_;
   std::vector<float> sample_rows_;
   ExpertCounters counters_;

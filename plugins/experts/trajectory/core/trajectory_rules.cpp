@@ -36,6 +36,7 @@ TrajectoryStats trajectory_stats(const EntryRing& ring, std::size_t first, std::
 std::optional<std::string> PositiveRules::problem() const {
   if (min_speed > max_speed) return "min_speed exceeds max_speed: no speed is human-like";
   if (!(carry_time >= 0)) return "carry_time must be >= 0";
+  if (!(max_height_change >= 0)) return "max_height_change must be >= 0";
   return std::nullopt;
 }
 
@@ -113,6 +114,22 @@ bool positive_sample(const TrackEntry& e, const PositiveRules& rules) {
   if (e.emitted) return false;
   if (rules.require_human && e.human) return false;  // already right: nothing to correct
   return !rules.per_cluster_variance || e.variance() <= rules.max_variance;
+}
+
+double median_height(const EntryRing& ring) {
+  std::vector<float> heights;
+  heights.reserve(ring.size());
+  for (std::size_t i = 0; i < ring.size(); ++i)
+    if (ring[i].height > 0) heights.push_back(ring[i].height);
+  if (heights.empty()) return 0;
+  const auto mid = heights.begin() + std::ptrdiff_t(heights.size() / 2);
+  std::nth_element(heights.begin(), mid, heights.end());
+  return *mid;
+}
+
+bool consistent_height(const TrackEntry& e, double median, const PositiveRules& rules) {
+  if (rules.max_height_change <= 0 || median <= 0 || e.height <= 0) return true;
+  return std::abs(double(e.height) - median) <= rules.max_height_change;
 }
 
 bool negative_sample(const TrackEntry& e, const NegativeRules& rules) {

@@ -58,6 +58,10 @@ struct PositiveRules {
   // like a walk (the still and sitting people the N-expert's eq. 13 mistakes for furniture).
   // 0: none (the paper).
   double carry_time = 0;  // s
+  // A cluster whose height differs from the median of the track's buffered clusters by more than
+  // this is not a sample: a part of a person (legs, a torso cut at a ring border) or a person
+  // merged with what stood beside them is not what the track is. 0: no such test (the paper).
+  double max_height_change = 0;  // m
 
   std::optional<std::string> problem() const;  // a broken combination, named; nullopt when fine
 };
@@ -111,6 +115,10 @@ Verdict judge_negative(const EntryRing& ring, const NegativeRules& rules);
 
 // The entries of an accepted window that the expert turns into samples (not yet emitted).
 bool positive_sample(const TrackEntry& e, const PositiveRules& rules);
+// The median height of the ring's clusters with a known height (0: none known).
+double median_height(const EntryRing& ring);
+// max_height_change's test for entry e of a track whose median height is `median`.
+bool consistent_height(const TrackEntry& e, double median, const PositiveRules& rules);
 bool negative_sample(const TrackEntry& e, const NegativeRules& rules);
 
 }  // namespace pnlidar::trajectory_experts

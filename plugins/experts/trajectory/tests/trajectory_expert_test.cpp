@@ -155,6 +155,30 @@ TEST(PositiveExpert, CarryTimeKeepsAPersonWhoStoppedAPositiveForThatLong) {
   EXPECT_EQ(carried.size(), plain.size() + 100u);
 }
 
+TEST(PositiveExpert, MaxHeightChangeRefusesAClusterUnlikeTheRestOfItsTrack) {
+  // A 1.7 m walker whose cluster is only its legs (0.8 m) at frames 40 to 44.
+  auto run = [](double max_change) {
+    PositiveRules rules = walking_rules();
+    rules.max_height_change = max_change;
+    TrajectoryExpert x(rules, 600);
+    std::vector<Emitted> all;
+    for (std::size_t k = 0; k < 60; ++k) {
+      TrackEntry e = walking_entry(k, 1.0, 0.0, 0.01, k == 10);
+      e.height = k >= 40 && k < 45 ? 0.8f : 1.7f;
+      const auto out = step(x, k, {{7, e}});
+      all.insert(all.end(), out.begin(), out.end());
+    }
+    return std::make_pair(sequences(all), x.counters().inconsistent_height);
+  };
+  const auto [plain, none] = run(0);
+  EXPECT_EQ(plain.size(), 59u);
+  EXPECT_EQ(none, 0u);
+  const auto [checked, refused] = run(0.3);
+  EXPECT_EQ(checked.size(), 54u);
+  for (std::uint64_t k = 40; k < 45; ++k) EXPECT_EQ(checked.count(k), 0u) << k;
+  EXPECT_GE(refused, 5u);  // offered again at each judgement, as the median may change
+}
+
 TEST(TrajectoryExpert, EvidenceIsTheUnbrokenWalkForPositivesAndTheStillnessSinceBirthForNegatives) {
   TrajectoryExpert p(walking_rules(), 600);
   const auto walked = run_walker(p, 60, {10});
