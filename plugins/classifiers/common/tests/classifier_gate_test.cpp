@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-#include "classifier_pipeline.h"
+#include "centroid_pipeline.h"
 #include "pnlidar/testing/scratch_dir.h"
 #include "pnlidar/types/model.h"
 
@@ -14,22 +14,13 @@ namespace {
 
 using classify::testing::ClassifierPipeline;
 using classify::testing::PipelineOptions;
+using classify::testing::rounds_per_frame;
 using pnlidar::testing::ScratchDir;
 
 // Rounds 0, 1, 2 published at frames 1, 4, 7; round 1's training labels all wrong.
 PipelineOptions misled(const std::string& classifier = "{}", const std::string& validation = "10") {
-  PipelineOptions o;
-  o.plugins = {PNLIDAR_CLASSIFIER_FIXTURE_DIR};
-  o.feeder_params = "{frames: 11, publish_at: [1, 4, 7], mislabel_rounds: [1], validation: " + validation + "}";
-  o.classifier_type = "classifiers.test_centroid";
-  o.classifier_params = classifier;
-  return o;
-}
-
-std::vector<std::int64_t> rounds_per_frame(ClassifierPipeline& p) {
-  std::vector<std::int64_t> r;
-  while (auto d = p.next()) r.push_back(d->model_round);
-  return r;
+  return classify::testing::centroid(
+      "{frames: 11, publish_at: [1, 4, 7], mislabel_rounds: [1], validation: " + validation + "}", classifier);
 }
 
 TEST(ClassifierGate, AModelThatScoresWorseOnTheValidationSamplesIsNotUsedAndTheNextOneIs) {

@@ -7,34 +7,20 @@
 #include <cmath>
 #include <thread>
 
-#include "classifier_pipeline.h"
+#include "centroid_pipeline.h"
 #include "pnlidar/testing/scratch_dir.h"
 #include "samples_file.h"
 
 namespace pnlidar {
 namespace {
 
+using classify::testing::centroid;
 using classify::testing::ClassifierPipeline;
 using classify::testing::error_of;
 using classify::testing::PipelineOptions;
+using classify::testing::rounds_per_frame;
 using classify::testing::write_samples_file;
 using pnlidar::testing::ScratchDir;
-
-PipelineOptions centroid(const std::string& feeder, const std::string& classifier = "{}") {
-  PipelineOptions o;
-  o.plugins = {PNLIDAR_CLASSIFIER_FIXTURE_DIR};
-  o.feeder_params = feeder;
-  o.classifier_type = "classifiers.test_centroid";
-  o.classifier_params = classifier;
-  return o;
-}
-
-// Model round of each frame until the feeder ends.
-std::vector<std::int64_t> rounds_per_frame(ClassifierPipeline& p) {
-  std::vector<std::int64_t> r;
-  while (auto d = p.next()) r.push_back(d->model_round);
-  return r;
-}
 
 TEST(ClassifierStage, WithoutAModelEveryRowIsNaNAndNotHuman) {
   ClassifierPipeline p(centroid("{frames: 2, rows: 5}"));
