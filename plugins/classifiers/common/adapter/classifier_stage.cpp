@@ -66,6 +66,7 @@ struct JobResult {
   double score_new = std::numeric_limits<double>::quiet_NaN();  // on the set's validation samples
   double score_against = std::numeric_limits<double>::quiet_NaN();  // the model in use at submission
   nlohmann::json record;
+  std::string file_text;  // the model file, made in the task; latest.json gets it if the model is used
   std::string error;
   bool superseded = false;
 };
@@ -171,7 +172,7 @@ struct ClassifierStage::State {
     record["used_from_frame"] = frame && verdict.accepted ? nlohmann::json(*frame) : nlohmann::json(nullptr);
     rounds.push_back(std::move(record));
     if (verdict.accepted) {
-      if (std::string err = shared->saver.save_latest(*r.model, job.order); !err.empty())
+      if (std::string err = shared->saver.save_latest(r.model->round, r.file_text, job.order); !err.empty())
         rounds.back()["save_error"] = err;
       use(r.model, "training_set");
     } else {
@@ -304,7 +305,9 @@ struct ClassifierStage::State {
               result->score_against = validation_score(against.get(), set->validation);
             }
             // Every trained model is kept; latest.json names only a model that was used.
-            if (std::string err = sh->saver.save_round(*t.model); !err.empty()) result->record["save_error"] = err;
+            if (sh->saver.enabled()) result->file_text = ModelSaver::file_text(*t.model);
+            if (std::string err = sh->saver.save_round(t.model->round, result->file_text); !err.empty())
+              result->record["save_error"] = err;
             result->model = std::move(t.model);
           } catch (const std::exception& e) {
             result->error = e.what();

@@ -15,34 +15,38 @@ std::shared_ptr<ScaledModel> load_model_file(const ClassifierBackend& backend, c
   return m;
 }
 
+std::string ModelSaver::file_text(const ScaledModel& model) { return model.file_json().dump() + "\n"; }
+
 std::string ModelSaver::save(const ScaledModel& model, std::uint64_t order) {
+  if (!enabled()) return {};
+  const std::string text = file_text(model);
   // The round's own file first: latest.json never names a model that has no round file.
-  if (std::string err = save_round(model); !err.empty()) return err;
-  return save_latest(model, order);
+  if (std::string err = save_round(model.round, text); !err.empty()) return err;
+  return save_latest(model.round, text, order);
 }
 
-std::string ModelSaver::save_round(const ScaledModel& model) {
+std::string ModelSaver::save_round(std::int64_t round, const std::string& text) {
   if (!enabled()) return {};
   try {
-    write_file_atomically(dir_ / ("round_" + std::to_string(model.round) + ".json"), model.file_json().dump() + "\n");
+    write_file_atomically(dir_ / ("round_" + std::to_string(round) + ".json"), text);
     return {};
   } catch (const std::exception& e) {
-    log_.warn("model of round {} not saved: {}", model.round, e.what());
+    log_.warn("model of round {} not saved: {}", round, e.what());
     return e.what();
   }
 }
 
-std::string ModelSaver::save_latest(const ScaledModel& model, std::uint64_t order) {
+std::string ModelSaver::save_latest(std::int64_t round, const std::string& text, std::uint64_t order) {
   if (!enabled()) return {};
   try {
     std::lock_guard lock(mutex_);
     if (order >= latest_order_) {
-      write_file_atomically(latest_path(), model.file_json().dump() + "\n");
+      write_file_atomically(latest_path(), text);
       latest_order_ = order;
     }
     return {};
   } catch (const std::exception& e) {
-    log_.warn("model of round {} not saved as {}: {}", model.round, latest_path().string(), e.what());
+    log_.warn("model of round {} not saved as {}: {}", round, latest_path().string(), e.what());
     return e.what();
   }
 }

@@ -36,9 +36,11 @@ class ModelSaver {
   // it. Thread-safe. Returns an error message, empty on success: a model that cannot be written is
   // still used.
   std::string save(const ScaledModel& model, std::uint64_t order);
+  // A model's file text, made once (in the training task, off the frame thread) for both files.
+  static std::string file_text(const ScaledModel& model);
   // Only round_<k>.json (a model trained but not yet, or never, used), and only latest.json.
-  std::string save_round(const ScaledModel& model);
-  std::string save_latest(const ScaledModel& model, std::uint64_t order);
+  std::string save_round(std::int64_t round, const std::string& text);
+  std::string save_latest(std::int64_t round, const std::string& text, std::uint64_t order);
   // The round_<k>.json files an earlier run left, by round.
   std::vector<std::pair<std::int64_t, std::filesystem::path>> round_files() const;
   // A fresh run: removes the round_<k>.json and latest.json an earlier run left, so that resuming
