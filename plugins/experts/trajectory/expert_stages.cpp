@@ -25,6 +25,7 @@ tx::NegativeRules static_tests_from(const Params& p) {
   r.still_lifetime = p.get<double>("still_lifetime");
   r.still_radius = p.get<double>("still_radius");
   r.require_human = p.get<bool>("require_human");
+  r.max_probability = p.get<double>("max_probability");
   return r;
 }
 
@@ -34,6 +35,7 @@ tx::PositiveRules positive_rules_from(const Params& p) {
   r.per_cluster_variance = p.get<bool>("per_cluster_variance");
   r.carry_time = p.get<double>("carry_time");
   r.max_height_change = p.get<double>("max_height_change");
+  r.min_probability = p.get<double>("min_probability");
   return r;
 }
 
@@ -67,6 +69,10 @@ void PositiveExpertStage::declare(Contract& c) {
       .doc("a cluster whose box height differs from the median of the track's buffered clusters by more than "
            "this is no sample: a part of a person, or a person merged with what stood beside them (0: no such "
            "test, the paper)");
+  c.param<double>("min_probability", 0.0)
+      .range(0, 1)
+      .doc("agreement: a cluster the classifier gave a P(human) below this is held back, not given out: the model "
+           "in use contradicts the expert with high confidence (0: none, the paper)");
 }
 
 template <>
@@ -118,17 +124,26 @@ void NegativeExpertStage::declare(Contract& c) {
   c.param<bool>("require_human", d.require_human)
       .doc("only the clusters classified human become negatives (the paper: false positives corrected); false: "
            "every cluster of an accepted track, what is already right too");
+  c.param<double>("max_probability", d.max_probability)
+      .range(0, 1)
+      .doc("agreement: a cluster the classifier gave a P(human) above this is held back, not given out: the model "
+           "in use is sure it is a person (1: none, the paper)");
 }
 
 template <>
 void PositiveExpertStage::validate(const Params& p, std::vector<ParamIssue>& issues) {
   validate_motion_tests(p, issues);
+  if (p.get<double>("min_probability") >= 1)
+    issues.push_back({"min_probability", "must be below 1: every cluster would be held back"});
 }
 
 template <>
 void NegativeExpertStage::validate(const Params& p, std::vector<ParamIssue>& issues) {
   if (auto problem = static_tests_from(p).problem())
-    issues.push_back({problem->starts_with("still") ? "still_radius" : "min_entries", *problem});
+    issues.push_back({problem->starts_with("still")             ? "still_radius"
+                      : problem->starts_with("max_probability") ? "max_probability"
+                                                                : "min_entries",
+                      *problem});
 }
 
 template <ExpertKind K>

@@ -184,6 +184,7 @@ nlohmann::json counters_json(const tx::ExpertCounters& c) {
           {"failed", {{"path", c.failed_path}, {"speed", c.failed_speed}, {"variance", c.failed_variance}, {"spread", c.failed_spread},
                       {"moved_since_birth", c.failed_moved_since_birth}, {"too_young", c.failed_too_young}}},
           {"spaced_out", c.spaced_out},
+          {"contradicted", c.contradicted},
           {"samples", c.samples},
           {"dropped_entries", c.dropped_entries}};
 }

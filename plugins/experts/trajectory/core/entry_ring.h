@@ -25,6 +25,7 @@ struct TrackEntry {
   float height = 0;            // m: the cluster's box height (0: unknown)
   bool human = false;          // the classifier's decision
   bool emitted = false;        // already given out as a sample by this expert
+  bool held_back = false;      // refused for good: the classifier contradicted the label
 
   double variance() const { return var_x + var_y; }
 };

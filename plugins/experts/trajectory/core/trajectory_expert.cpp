@@ -121,12 +121,18 @@ bool TrajectoryExpert::offer(std::int64_t id, Track& t, std::size_t i) {
       [&](const auto& r) {
         if constexpr (std::is_same_v<std::decay_t<decltype(r)>, PositiveRules>) {
           if (!positive_sample(e, r)) return false;
-          if (consistent_height(e, median_height_, r)) return true;
-          ++counters_.inconsistent_height;
-          return false;
+          if (!consistent_height(e, median_height_, r)) {
+            ++counters_.inconsistent_height;
+            return false;
+          }
         } else {
-          return negative_sample(e, r);
+          if (!negative_sample(e, r)) return false;
         }
+        if (e.held_back) return false;
+        if (!contradicted(e, r)) return true;
+        t.ring[i].held_back = true;  // its probability will not change: count it once
+        ++counters_.contradicted;
+        return false;
       },
       rules_);
   if (take) emit(id, t, i);

@@ -42,6 +42,9 @@ struct ExpertCounters {
   std::uint64_t spaced_out = 0;  // entries of accepted stretches skipped by min_interval
   std::uint64_t carried = 0;     // P-expert: samples of tracks no longer accepted (carry_time)
   std::uint64_t inconsistent_height = 0;  // P-expert: clusters refused by max_height_change
+  // Clusters held back because the classifier contradicted the label with high confidence
+  // (min_probability, max_probability); each cluster counted once.
+  std::uint64_t contradicted = 0;
   std::uint64_t samples = 0;
   std::uint64_t dropped_entries = 0;  // oldest entries dropped by the max_entries cap
 };

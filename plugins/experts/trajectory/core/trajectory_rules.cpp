@@ -37,12 +37,14 @@ std::optional<std::string> PositiveRules::problem() const {
   if (min_speed > max_speed) return "min_speed exceeds max_speed: no speed is human-like";
   if (!(carry_time >= 0)) return "carry_time must be >= 0";
   if (!(max_height_change >= 0)) return "max_height_change must be >= 0";
+  if (!(min_probability >= 0 && min_probability < 1)) return "min_probability must be in [0, 1)";
   return std::nullopt;
 }
 
 std::optional<std::string> NegativeRules::problem() const {
   if (min_entries < 2) return "min_entries must be at least 2: a path needs two entries";
   if (still_lifetime > 0 && !(still_radius > 0)) return "still_radius must be above 0 when still_lifetime is set";
+  if (!(max_probability > 0 && max_probability <= 1)) return "max_probability must be in (0, 1]";
   return std::nullopt;
 }
 
@@ -135,5 +137,9 @@ bool consistent_height(const TrackEntry& e, double median, const PositiveRules& 
 bool negative_sample(const TrackEntry& e, const NegativeRules& rules) {
   return !e.emitted && (e.human || !rules.require_human);
 }
+
+// NaN (no model yet) compares false both ways: never held back.
+bool contradicted(const TrackEntry& e, const PositiveRules& rules) { return e.probability < rules.min_probability; }
+bool contradicted(const TrackEntry& e, const NegativeRules& rules) { return e.probability > rules.max_probability; }
 
 }  // namespace pnlidar::trajectory_experts

@@ -62,6 +62,11 @@ struct PositiveRules {
   // this is not a sample: a part of a person (legs, a torso cut at a ring border) or a person
   // merged with what stood beside them is not what the track is. 0: no such test (the paper).
   double max_height_change = 0;  // m
+  // Agreement: a cluster the classifier called human with a probability below this is held back,
+  // not given out. The model in use contradicts the expert with high confidence there: parts of
+  // people and trolleys on a walker's track, not the missed people near the boundary that the
+  // corrections are for. 0: none (the paper).
+  double min_probability = 0;
 
   std::optional<std::string> problem() const;  // a broken combination, named; nullopt when fine
 };
@@ -91,6 +96,10 @@ struct NegativeRules {
   // expert corrects false positives); false: every cluster of an accepted track, so that what
   // is already right is learnt too (diverse negatives, as the P-expert's require_human false).
   bool require_human = true;
+  // Agreement: a cluster with P(human) above this is held back (the model in use is sure it is a
+  // person; a still person's clusters are, furniture mistaken for one is near the boundary).
+  // 1: none (the paper).
+  double max_probability = 1;
 
   std::optional<std::string> problem() const;
 };
@@ -120,5 +129,9 @@ double median_height(const EntryRing& ring);
 // max_height_change's test for entry e of a track whose median height is `median`.
 bool consistent_height(const TrackEntry& e, double median, const PositiveRules& rules);
 bool negative_sample(const TrackEntry& e, const NegativeRules& rules);
+// Whether the classifier's P(human) for e contradicts the expert's label beyond the rules'
+// bound (min_probability, max_probability). A cluster seen without a model never is.
+bool contradicted(const TrackEntry& e, const PositiveRules& rules);
+bool contradicted(const TrackEntry& e, const NegativeRules& rules);
 
 }  // namespace pnlidar::trajectory_experts

@@ -216,6 +216,10 @@ TEST(ExpertStages, RefuseBrokenParameters) {
   EXPECT_FALSE(testing::StageHarness::validate(stage("experts.p", "max_entries: 1")).empty());
   EXPECT_FALSE(testing::StageHarness::validate(stage("experts.n", "max_variance: 0")).empty());
   EXPECT_TRUE(testing::StageHarness::validate(stage("experts.p", "min_speed: 0.5, max_speed: 1.0")).empty());
+  EXPECT_FALSE(testing::StageHarness::validate(stage("experts.p", "min_probability: 1")).empty());
+  EXPECT_FALSE(testing::StageHarness::validate(stage("experts.n", "max_probability: 0")).empty());
+  EXPECT_TRUE(testing::StageHarness::validate(stage("experts.p", "min_probability: 0.05")).empty());
+  EXPECT_TRUE(testing::StageHarness::validate(stage("experts.n", "max_probability: 0.9")).empty());
 }
 
 TEST(ExpertStages, ResetForgetsTheTracks) {

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <map>
 #include <optional>
 #include <set>
@@ -273,6 +274,55 @@ TEST(NegativeExpert, TurnsTheHumanClustersOfAStaticObjectIntoNegativesOnce) {
   TrajectoryExpert y(NegativeRules{}, 600);
   for (std::size_t k = 0; k < 60; ++k) EXPECT_TRUE(step(y, k, {{4, testing::swaying_entry(k, 0.001, false)}}).empty());
   EXPECT_EQ(y.counters().trajectories_accepted, 1u);
+}
+
+TEST(NegativeExpert, MaxProbabilityHoldsBackClustersTheClassifierIsSureArePeople) {
+  // A static track classified human throughout; at frames 40-49 the model was sure (0.97).
+  auto run = [](double max_probability) {
+    NegativeRules rules;
+    rules.max_probability = max_probability;
+    TrajectoryExpert x(rules, 600);
+    std::vector<Emitted> all;
+    for (std::size_t k = 0; k < 60; ++k) {
+      TrackEntry e = testing::swaying_entry(k, 0.001);
+      e.probability = k >= 40 && k < 50 ? 0.97f : 0.7f;
+      if (k == 55) e.probability = std::numeric_limits<float>::quiet_NaN();  // seen without a model
+      const auto out = step(x, k, {{4, e}});
+      all.insert(all.end(), out.begin(), out.end());
+    }
+    return std::make_pair(sequences(all), x.counters().contradicted);
+  };
+  const auto [plain, none] = run(1.0);
+  EXPECT_EQ(plain.size(), 60u);
+  EXPECT_EQ(none, 0u);
+  const auto [agreed, held] = run(0.9);
+  EXPECT_EQ(agreed.size(), 50u);
+  for (std::uint64_t k = 40; k < 50; ++k) EXPECT_EQ(agreed.count(k), 0u) << k;
+  EXPECT_EQ(agreed.count(55), 1u);
+  EXPECT_EQ(held, 10u);  // each held-back cluster counted once, though offered at every judgement
+}
+
+TEST(PositiveExpert, MinProbabilityHoldsBackClustersTheClassifierIsSureAreNotPeople) {
+  PositiveRules rules = walking_rules();
+  rules.min_probability = 0.05;
+  TrajectoryExpert x(rules, 600);
+  std::vector<Emitted> all;
+  for (std::size_t k = 0; k < 60; ++k) {
+    TrackEntry e = walking_entry(k, 1.0, 0.0, 0.01, k == 10);
+    if (k >= 20 && k < 26) e.probability = 0.01f;  // a trolley's cluster on the walker's track
+    const auto out = step(x, k, {{7, e}});
+    all.insert(all.end(), out.begin(), out.end());
+  }
+  const auto got = sequences(all);
+  EXPECT_EQ(got.size(), 53u);  // 59 non-human clusters, 6 held back
+  for (std::uint64_t k = 20; k < 26; ++k) EXPECT_EQ(got.count(k), 0u) << k;
+  EXPECT_EQ(x.counters().contradicted, 6u);
+  PositiveRules broken = walking_rules();
+  broken.min_probability = 1.0;
+  EXPECT_TRUE(broken.problem().has_value());
+  NegativeRules broken_n;
+  broken_n.max_probability = 0;
+  EXPECT_TRUE(broken_n.problem().has_value());
 }
 
 TEST(NegativeExpert, APersonSwayingThreeCentimetresIsStaticByEq13ButNotByTheTotalPath) {
