@@ -64,3 +64,17 @@ add_test(NAME tools.learning_report
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/tools/learning_report_test.sh" "$<TARGET_FILE:pnlidar>"
                  "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/learning_report")
 set_tests_properties(tools.learning_report PROPERTIES TIMEOUT 120)
+
+# Sweeps: the file, its cells and records (unit), then `pnlidar sweep` and `report` for real,
+# locally and on a one-node Slurm started by the test (skipped where it cannot start).
+add_executable(sweep_file_test sweep/sweep_file_test.cpp)
+target_link_libraries(sweep_file_test PRIVATE pnlidar_sweep GTest::gtest_main)
+gtest_discover_tests(sweep_file_test DISCOVERY_TIMEOUT 60)
+add_test(NAME cli.sweep
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/sweep/sweep_cli_test.sh" "$<TARGET_FILE:pnlidar>" "${PROJECT_SOURCE_DIR}"
+                 "${CMAKE_CURRENT_BINARY_DIR}/sweep_cli")
+set_tests_properties(cli.sweep PROPERTIES TIMEOUT 180)
+add_test(NAME cli.sweep_slurm
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/sweep/slurm_test.sh" "$<TARGET_FILE:pnlidar>" "${PROJECT_SOURCE_DIR}"
+                 "${CMAKE_CURRENT_BINARY_DIR}/sweep_slurm")
+set_tests_properties(cli.sweep_slurm PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)

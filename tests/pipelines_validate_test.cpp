@@ -17,8 +17,9 @@ std::vector<fs::path> shipped_pipelines() {
   if (!fs::exists(root)) return out;
   for (const auto& e : fs::recursive_directory_iterator(root)) {
     if (!e.is_regular_file() || e.path().extension() != ".yaml") continue;
-    // Scenario files describe simulated worlds, not pipelines.
-    if (e.path().parent_path().filename() == "scenarios") continue;
+    // Scenario files describe simulated worlds, sweep files runs of pipelines: not pipelines.
+    const auto folder = e.path().parent_path().filename();
+    if (folder == "scenarios" || folder == "sweeps") continue;
     out.push_back(e.path());
   }
   std::sort(out.begin(), out.end());

@@ -15,6 +15,7 @@ packages=(
   libpcl-dev libpcap-dev librosbag-storage-dev libsqlite3-dev
   libsvm-dev libopencv-ml-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
   python3-matplotlib
+  slurmctld slurmd slurm-client munge
 )
 
 missing=()

@@ -129,7 +129,6 @@ StageConfig read_stage_config(const ConfigNode& n, std::size_t index, Diagnostic
 }
 
 // One <stage>.<param>=<value> (or <stage>.type=<type>) written at `at`.
-void apply_override(PipelineSpec& spec, const std::string& arg, const SourceLocation& at, Diagnostics& d);
 
 namespace {
 

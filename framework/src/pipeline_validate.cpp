@@ -453,6 +453,7 @@ ValidatedPipeline validate_pipeline(PipelineSpec spec, const StageRegistry& regi
 namespace {
 ValidatedPipeline finish_loading(PipelineSpec spec, Diagnostics d, const LoadOptions& options, StageRegistry& registry) {
   apply_overrides(spec, options.sets, d);
+  if (options.seed) spec.seed = *options.seed;
   std::size_t known_errors = registry.load_errors().size();
   if (options.default_plugins) registry.load_default_plugins();
   for (const auto& p : options.plugin_paths) registry.load_path(p, SourceLocation{"--plugin-path", 0, 0});

@@ -119,4 +119,9 @@ ConfigNode parse_yaml_value(const std::string& text, const SourceLocation& where
   return {};
 }
 
+ConfigNode parse_config_text(const std::string& text, const std::string& file_label, Diagnostics& diags,
+                             bool substitute_env) {
+  return parse_yaml(text, file_label, diags, substitute_env);
+}
+
 }  // namespace pnlidar

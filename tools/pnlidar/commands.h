@@ -20,7 +20,7 @@ struct CommonOptions {
 int list_plugins(const CommonOptions& common, bool json);
 int describe_stage(const CommonOptions& common, const std::string& type, bool json);
 int validate_pipeline_file(const CommonOptions& common, const std::filesystem::path& file,
-                           const std::vector<std::string>& sets);
+                           const std::vector<std::string>& sets, std::optional<std::uint64_t> seed = std::nullopt);
 
 struct RunOptions {
   std::filesystem::path pipeline;
@@ -28,6 +28,7 @@ struct RunOptions {
   // `pipeline` only names it in messages.
   std::optional<std::string> pipeline_text;
   std::vector<std::string> sets;
+  std::optional<std::uint64_t> seed;  // replaces the pipeline's `seed:`
   std::filesystem::path output;
   std::optional<std::uint64_t> frames;
   bool quiet = false;
@@ -62,6 +63,26 @@ struct TrainOptions {
   bool quiet = false;
 };
 int train(const CommonOptions& common, const TrainOptions& options);
+struct SweepOptions {
+  std::filesystem::path file;    // the sweep file
+  std::filesystem::path output;  // cells/<name>/ per cell, sweep.json
+  int workers = 0;               // cells at once; 0: the sweep file's, else the number of cores
+  std::string executor = "local";  // local or slurm
+  bool resume = false, dry_run = false, quiet = false;
+  std::string partition, time_limit;  // Slurm, over the sweep file's
+  int cpus_per_task = 0;              // Slurm; 0: the sweep file's
+  std::vector<std::string> sbatch;    // extra sbatch flags, after the sweep file's
+};
+int run_sweep(const CommonOptions& common, const SweepOptions& options);
+
+struct ReportOptions {
+  std::filesystem::path sweep_dir;
+  std::filesystem::path output;  // empty: the sweep folder
+  bool no_plots = false;
+};
+// Runs tools/sweep_report.py (python3 with matplotlib) on a sweep's folder.
+int report_sweep(const ReportOptions& options);
+
 // "pcd", "kitti", "pcap", "rosbag", or "" when the path does not tell.
 std::string detect_format(const std::filesystem::path& input);
 // Where shipped scenarios are looked for by name.

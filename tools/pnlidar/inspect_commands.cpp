@@ -128,10 +128,11 @@ int describe_stage(const CommonOptions& common, const std::string& type, bool js
 }
 
 int validate_pipeline_file(const CommonOptions& common, const std::filesystem::path& file,
-                           const std::vector<std::string>& sets) {
+                           const std::vector<std::string>& sets, std::optional<std::uint64_t> seed) {
   StageRegistry registry;
   LoadOptions options;
   options.sets = sets;
+  options.seed = seed;
   options.plugin_paths = common.plugin_paths;
   try {
     ValidatedPipeline vp = load_pipeline(file, options, registry);

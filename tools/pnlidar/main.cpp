@@ -31,10 +31,12 @@ int main(int argc, char** argv) {
   auto* validate = app.add_subcommand("validate", "Check a pipeline without running it");
   validate->add_option("pipeline", run.pipeline, "Pipeline YAML file")->required();
   validate->add_option("--set", run.sets, "Override: <stage>.<param>=<value> or <stage>.type=<type>");
+  validate->add_option("--seed", run.seed, "Replace the pipeline's seed");
 
   auto* runcmd = app.add_subcommand("run", "Run a pipeline");
   runcmd->add_option("pipeline", run.pipeline, "Pipeline YAML file")->required();
   runcmd->add_option("--set", run.sets, "Override: <stage>.<param>=<value> or <stage>.type=<type>");
+  runcmd->add_option("--seed", run.seed, "Replace the pipeline's seed (what its stages derive theirs from)");
   runcmd->add_option("--output,-o", run.output, "Folder for metrics.json, timings.json and sink outputs");
   runcmd->add_option("--frames,-n", run.frames, "Stop after this many frames");
   runcmd->add_flag("--quiet,-q", run.quiet, "No progress bar or summary");
@@ -68,6 +70,27 @@ int main(int argc, char** argv) {
   traincmd->add_option("--set", trn.sets, "Classifier parameter: classify.<param>=<value> (e.g. classify.C=4)");
   traincmd->add_flag("--quiet,-q", trn.quiet, "No summary");
 
+  SweepOptions swp;
+  auto* sweepcmd = app.add_subcommand("sweep", "Run every cell of a sweep file (pipelines x axes), locally or on Slurm");
+  sweepcmd->add_option("sweep", swp.file, "Sweep file (schema pnlidar.sweep/v1)")->required();
+  sweepcmd->add_option("--output,-o", swp.output, "Folder for cells/<cell>/ and sweep.json")->required();
+  sweepcmd->add_option("--workers,-j", swp.workers, "Cells at once (default: the sweep file's, else the cores)")
+      ->check(CLI::Range(1, 4096));
+  sweepcmd->add_option("--executor", swp.executor, "local or slurm")->check(CLI::IsMember({"local", "slurm"}));
+  sweepcmd->add_flag("--resume", swp.resume, "Skip finished cells; rerun failed, killed and unstarted ones");
+  sweepcmd->add_flag("--dry-run", swp.dry_run, "Check the sweep and list its cells and commands; run nothing");
+  sweepcmd->add_flag("--quiet,-q", swp.quiet, "No progress line or summary");
+  sweepcmd->add_option("--partition", swp.partition, "Slurm partition (over the sweep file's)");
+  sweepcmd->add_option("--time", swp.time_limit, "Slurm time limit per cell, e.g. 00:30:00");
+  sweepcmd->add_option("--cpus-per-task", swp.cpus_per_task, "Slurm CPUs per cell")->check(CLI::Range(1, 1024));
+  sweepcmd->add_option("--sbatch", swp.sbatch, "Extra sbatch flag (repeatable), e.g. --sbatch=--mem=4G");
+
+  ReportOptions rep;
+  auto* reportcmd = app.add_subcommand("report", "Tables and plots of a sweep's cells: results.csv, results.md, PNGs");
+  reportcmd->add_option("sweep_dir", rep.sweep_dir, "A sweep's --output folder (finished or not)")->required();
+  reportcmd->add_option("--output,-o", rep.output, "Where to write (default: the sweep folder)");
+  reportcmd->add_flag("--no-plots", rep.no_plots, "Tables only (no matplotlib needed)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -76,17 +99,19 @@ int main(int argc, char** argv) {
   }
   pnlidar::LogLevel lv;
   pnlidar::parse_log_level(level, lv);
-  if ((run.quiet || sim.quiet || conv.quiet || trn.quiet) && lv < pnlidar::LogLevel::Warn) lv = pnlidar::LogLevel::Warn;
+  if ((run.quiet || sim.quiet || conv.quiet || trn.quiet || swp.quiet) && lv < pnlidar::LogLevel::Warn) lv = pnlidar::LogLevel::Warn;
   pnlidar::set_log_level(lv);
 
   try {
     if (*plugins) return list_plugins(common, json);
     if (*describe) return describe_stage(common, type, json);
-    if (*validate) return validate_pipeline_file(common, run.pipeline, run.sets);
+    if (*validate) return validate_pipeline_file(common, run.pipeline, run.sets, run.seed);
     if (*runcmd) return run_pipeline(common, run);
     if (*simulatecmd) return simulate(common, sim);
     if (*convertcmd) return convert(common, conv);
     if (*traincmd) return train(common, trn);
+    if (*sweepcmd) return run_sweep(common, swp);
+    if (*reportcmd) return report_sweep(rep);
   } catch (const std::exception& e) {
     // Every command handles its own errors; this is the last line of defence.
     std::fprintf(stderr, "pnlidar: %s\n", e.what());

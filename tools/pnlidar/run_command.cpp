@@ -86,6 +86,7 @@ int run_pipeline(const CommonOptions& common, const RunOptions& options) {
   StageRegistry registry;
   LoadOptions load;
   load.sets = options.sets;
+  load.seed = options.seed;
   load.plugin_paths = common.plugin_paths;
   std::optional<ValidatedPipeline> vp;
   try {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "pnlidar/diagnostics.h"
+#include "pnlidar/export.h"
 
 namespace pnlidar {
 
@@ -30,5 +31,11 @@ struct ConfigNode {
     return nullptr;
   }
 };
+
+// Reads YAML text into a ConfigNode tree; syntax errors go to `diags` as file_label:line:col.
+// With `substitute_env`, ${VAR} and ${VAR:-default} in scalars are replaced from the
+// environment. For the files that sit beside pipelines (sweeps, ...).
+PNLIDAR_API ConfigNode parse_config_text(const std::string& text, const std::string& file_label, Diagnostics& diags,
+                                         bool substitute_env = false);
 
 }  // namespace pnlidar

@@ -62,6 +62,10 @@ PNLIDAR_API PipelineSpec parse_pipeline_text(const std::string& text, const std:
 // so lists work: --set f.features=[f1,f2]). Argument i is reported as "--set[i]:1:col".
 PNLIDAR_API void apply_overrides(PipelineSpec& spec, const std::vector<std::string>& sets,
                                  Diagnostics& diags);
+// One override, written at `at` (a file's `set:` item, a sweep axis value): messages point
+// into it, column by column.
+PNLIDAR_API void apply_override(PipelineSpec& spec, const std::string& arg, const SourceLocation& at,
+                                Diagnostics& diags);
 
 struct ValidatedStage {
   const StageTypeInfo* info = nullptr;
@@ -101,6 +105,7 @@ struct LoadOptions {
   std::vector<std::string> sets;                       // --set arguments
   std::vector<std::filesystem::path> plugin_paths;     // --plugin-path arguments
   bool default_plugins = true;                         // built-in folder + PNLIDAR_PLUGIN_PATH
+  std::optional<std::uint64_t> seed;                   // --seed: replaces the pipeline's `seed:`
 };
 
 // Everything from a file to a runnable pipeline: parse, overrides, plugins (built-in

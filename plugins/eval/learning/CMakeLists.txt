@@ -26,5 +26,9 @@ if(PNLIDAR_BUILD_TESTS)
   pnlidar_add_plugin_test(learning_eval_stage_test PLUGIN eval_learning
                           SOURCES tests/learning_rounds_test.cpp tests/learning_held_out_test.cpp)
   add_dependencies(learning_eval_stage_test pnlidar_eval_learning_fixture)
+  # The report's JSON, tested directly.
+  target_sources(learning_eval_stage_test PRIVATE tests/learning_summary_test.cpp learning_report.cpp)
+  target_include_directories(learning_eval_stage_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(learning_eval_stage_test PRIVATE pnlidar_learning_eval_core)
   target_compile_definitions(learning_eval_stage_test PRIVATE PNLIDAR_LEARNING_FIXTURE_DIR="${_learning_fixture_dir}")
 endif()

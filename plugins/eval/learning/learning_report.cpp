@@ -86,4 +86,22 @@ nlohmann::json round_json(std::int64_t round, const RoundRecord& r, bool correct
   return j;
 }
 
+nlohmann::json summary_json(const std::map<std::int64_t, RoundRecord>& rounds) {
+  const std::pair<const std::int64_t, RoundRecord>*first = nullptr, *last = nullptr;
+  for (const auto& entry : rounds) {
+    const RoundRecord& r = entry.second;
+    if (entry.first < 0 || !r.test) continue;
+    if (!first) first = &entry;
+    if (!r.gate || r.gate->accepted) last = &entry;
+  }
+  auto ap = [](const auto* e) { return e ? number(e->second.test->score.curve.ap) : nlohmann::json(nullptr); };
+  nlohmann::json j = {{"initial_round", first ? nlohmann::json(first->first) : nlohmann::json(nullptr)},
+                      {"initial_ap", ap(first)},
+                      {"final_round", last ? nlohmann::json(last->first) : nlohmann::json(nullptr)},
+                      {"final_ap", ap(last)}};
+  j["gain"] = first && last ? number(last->second.test->score.curve.ap - first->second.test->score.curve.ap)
+                            : nlohmann::json(nullptr);
+  return j;
+}
+
 }  // namespace pnlidar::eval

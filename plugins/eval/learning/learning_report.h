@@ -51,6 +51,10 @@ struct RoundRecord {
 // One entry of "rounds" (round -1: the frames classified before any model).
 // `corrections_only`: the recalls count only the samples that corrected the classifier.
 nlohmann::json round_json(std::int64_t round, const RoundRecord& r, bool corrections_only);
+// The first scored round against the last one the classifier used (a round its gate refused
+// is not), as one flat block for sweeps and reports: initial_round, initial_ap, final_round,
+// final_ap, gain (nulls before any round is scored).
+nlohmann::json summary_json(const std::map<std::int64_t, RoundRecord>& rounds);
 // The experts' rates and the eigenvalues of eq. (14) from a tally: for rounds and totals.
 nlohmann::json stability_json(const RoundTally& t, bool corrections_only);
 

@@ -160,6 +160,7 @@ class LearningEvaluator : public Stage {
         {"frames", frames_},
         {"rounds", rounds},
         {"overall", over},
+        {"summary", eval::summary_json(rounds_)},
         {"test_set",
          {{"frames", held_out_.frames()},
           {"expected_frames", expected_test_frames_ ? nlohmann::json(*expected_test_frames_) : nlohmann::json(nullptr)},

@@ -49,6 +49,13 @@ TEST(LearningStage, EachRoundsModelIsScoredOnTheSameHeldOutFrames) {
   EXPECT_DOUBLE_EQ(second["precision"].get<double>(), 0.0);
   EXPECT_DOUBLE_EQ(second["recall"].get<double>(), 0.0);
 
+  // The flat summary a sweep collects: the first scored round against the last one used.
+  EXPECT_EQ(m["summary"]["initial_round"], 0);
+  EXPECT_EQ(m["summary"]["final_round"], 1);
+  EXPECT_DOUBLE_EQ(m["summary"]["initial_ap"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(m["summary"]["final_ap"].get<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(m["summary"]["gain"].get<double>(), -0.5);
+
   EXPECT_EQ(m["test_set"]["frames"], 2);
   EXPECT_EQ(m["test_set"]["humans"], 2);  // the unclustered person is not scored
   EXPECT_EQ(m["test_set"]["fn_unclustered"], 1);
