@@ -78,3 +78,6 @@ add_test(NAME cli.sweep_slurm
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/sweep/slurm_test.sh" "$<TARGET_FILE:pnlidar>" "${PROJECT_SOURCE_DIR}"
                  "${CMAKE_CURRENT_BINARY_DIR}/sweep_slurm")
 set_tests_properties(cli.sweep_slurm PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+add_test(NAME cli.shipped_sweeps
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/sweep/shipped_sweeps_test.sh" "$<TARGET_FILE:pnlidar>" "${PROJECT_SOURCE_DIR}")
+set_tests_properties(cli.shipped_sweeps PROPERTIES TIMEOUT 60)

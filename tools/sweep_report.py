@@ -100,7 +100,11 @@ def stats(values):
 
 
 def fmt(v):
-    return f"{v:.4g}" if abs(v) >= 1e-3 or v == 0 else f"{v:.3e}"
+    if v == 0:
+        return "0"
+    if abs(v) < 1e-3 or abs(v) >= 1e9:
+        return f"{v:.2e}"
+    return f"{v:.4g}" if abs(v) < 1e3 else f"{v:.1f}"
 
 
 def write_md(sweep, cells, out):
@@ -138,13 +142,19 @@ def write_md(sweep, cells, out):
         f.write("\n".join(lines) + "\n")
 
 
+def labels_of(keys, groups):
+    """Plot labels: the values of the axes that vary, joined by '/'."""
+    varying = [i for i in range(len(keys)) if len({g[i] for g in groups}) > 1]
+    return ["/".join(g[i] for i in varying) if varying else "all" for g in groups]
+
+
 def safe(name):
     return re.sub(r"[^A-Za-z0-9_.+-]", "_", name)
 
 
 def plot_metrics(sweep, cells, out, plt):
     keys, groups = groups_of(sweep, cells)
-    labels = ["/".join(g) if g else "all" for g in groups]
+    labels = labels_of(keys, list(groups))
     for m in sweep["metrics"]:
         per_group = [[c["values"][m] for c in cs if c["values"][m] is not None] for cs in groups.values()]
         if not any(per_group):
@@ -180,7 +190,7 @@ def frame_times(cell_dir):
 
 def plot_timings(sweep, cells, out, plt):
     keys, groups = groups_of(sweep, cells)
-    labels = ["/".join(g) if g else "all" for g in groups]
+    labels = labels_of(keys, list(groups))
     pooled = []  # per group: stage -> times over its finished cells
     for cs in groups.values():
         merged = {}

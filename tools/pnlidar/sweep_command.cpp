@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "commands.h"
+#include "pnlidar/log.h"
 #include "pnlidar/registry.h"
 #include "sweep/cell_record.h"
 #include "sweep/executors.h"
@@ -71,7 +72,11 @@ std::optional<Plan> load_plan(const CommonOptions& common, const SweepOptions& o
     registry.load_default_plugins();
     for (const auto& path : common.plugin_paths) registry.load_path(path, SourceLocation{"--plugin-path", 0, 0});
     d.merge(registry.load_errors());
+    // A warning would repeat once per cell here; each cell's log.txt has it once.
+    const LogLevel level = log_level();
+    if (level < LogLevel::Error) set_log_level(LogLevel::Error);
     check_cells(p.spec, p.cells, registry, d);
+    set_log_level(level);
   }
   if (!d.empty()) {
     std::fprintf(stderr, "%s\n%s: %zu error(s); nothing ran\n", d.str().c_str(), o.file.string().c_str(), d.size());

@@ -79,6 +79,8 @@ class ClusterRefiner {
   void emit_whole(std::span<const std::uint32_t> members, const Box& box);
   void emit_body(const clustering::CloudView& cloud, std::span<const std::uint32_t> members);
   void join_parts();
+  template <class IsCandidate>
+  void collect_join_pairs(const IsCandidate& candidate);  // into pairs_ (join.cpp)
   bool joinable(const Part& a, const Part& b, float& gap) const;
   void write_output(clustering::Clusters& out);
 
@@ -138,7 +140,7 @@ class ClusterRefiner {
     std::uint32_t a, b;
   };
   std::vector<JoinPair> pairs_;             // join candidates
-  std::vector<std::uint64_t> join_keys_;    // join: candidate parts by the low x of their box
+  std::vector<std::uint64_t> join_keys_;    // join: candidate parts by the bucket of their box's low corner
 };
 
 }  // namespace pnlidar::refine

@@ -38,6 +38,48 @@ bool ClusterRefiner::joinable(const Part& a, const Part& b, float& gap) const {
   return true;
 }
 
+namespace {
+// A bucket of the join grid: the two cell coordinates, offset to be unsigned, in one key.
+std::uint64_t bucket_key(float x, float y, float cell) {
+  auto coordinate = [cell](float v) {
+    return std::uint64_t(std::clamp(std::floor(v / cell) + 32768.0f, 0.0f, 65535.0f));
+  };
+  return (coordinate(x) << 16) | coordinate(y);
+}
+}  // namespace
+
+// Every joinable pair of candidates. They are bucketed by the low corner of their boxes in
+// cells of join_max_width + join_gap: two boxes at most that wide and at most join_gap apart
+// have low corners in the same or neighbouring cells. So each candidate is tested against its
+// own bucket and four of its neighbours (the other four test it), whatever the scene: a field
+// of thousands of small clusters costs what they cost, not their square.
+template <class IsCandidate>
+void ClusterRefiner::collect_join_pairs(const IsCandidate& candidate) {
+  const float cell = config_.join_max_width + config_.join_gap;
+  join_keys_.clear();  // (bucket << 32) | part, sorted: each bucket's parts are one run
+  for (std::size_t p = 0; p < parts_.size(); ++p)
+    if (candidate(parts_[p])) join_keys_.push_back((bucket_key(parts_[p].lo[0], parts_[p].lo[1], cell) << 32) | p);
+  std::sort(join_keys_.begin(), join_keys_.end());
+  pairs_.clear();
+  auto test = [&](std::uint32_t a, std::uint32_t b) {
+    float gap = 0;
+    if (joinable(parts_[a], parts_[b], gap)) pairs_.push_back({gap, std::min(a, b), std::max(a, b)});
+  };
+  // The neighbours after a bucket in key order: (0, +1), (+1, -1), (+1, 0), (+1, +1).
+  constexpr std::int64_t kForward[4] = {1, (1 << 16) - 1, 1 << 16, (1 << 16) + 1};
+  for (std::size_t i = 0; i < join_keys_.size(); ++i) {
+    const std::uint64_t bucket = join_keys_[i] >> 32;
+    const std::uint32_t a = std::uint32_t(join_keys_[i]);
+    for (std::size_t j = i + 1; j < join_keys_.size() && (join_keys_[j] >> 32) == bucket; ++j)
+      test(a, std::uint32_t(join_keys_[j]));
+    for (const std::int64_t step : kForward) {
+      const std::uint64_t next = bucket + std::uint64_t(step);
+      auto it = std::lower_bound(join_keys_.begin(), join_keys_.end(), next << 32);
+      for (; it != join_keys_.end() && (*it >> 32) == next; ++it) test(a, std::uint32_t(*it));
+    }
+  }
+}
+
 // Greedy, closest pairs first: two groups join when the box of their union still fits a
 // person. Residue parts never join anything.
 void ClusterRefiner::join_parts() {
@@ -51,23 +93,7 @@ void ClusterRefiner::join_parts() {
     return !p.residue && !p.too_wide && p.hi[0] - p.lo[0] <= config_.join_max_width && p.hi[1] - p.lo[1] <= config_.join_max_width &&
            p.hi[2] - p.lo[2] <= config_.join_max_height;
   };
-  join_keys_.clear();  // candidates by the low x of their box, as sortable keys
-  for (std::size_t p = 0; p < n; ++p)
-    if (candidate(parts_[p])) join_keys_.push_back((std::uint64_t(ordered_bits(parts_[p].lo[0])) << 32) | p);
-  std::sort(join_keys_.begin(), join_keys_.end());
-  order_.resize(join_keys_.size());
-  for (std::size_t k = 0; k < join_keys_.size(); ++k) order_[k] = std::uint32_t(join_keys_[k]);
-  const std::size_t candidates = order_.size();
-  pairs_.clear();
-  for (std::size_t i = 0; i < candidates; ++i) {
-    const Part& a = parts_[order_[i]];
-    for (std::size_t j = i + 1; j < candidates && parts_[order_[j]].lo[0] <= a.hi[0] + config_.join_gap; ++j) {
-      const Part& b = parts_[order_[j]];
-      float gap = 0;
-      if (joinable(a, b, gap))
-        pairs_.push_back({gap, std::min(order_[i], order_[j]), std::max(order_[i], order_[j])});
-    }
-  }
+  collect_join_pairs(candidate);
   std::sort(pairs_.begin(), pairs_.end(), [](const JoinPair& x, const JoinPair& y) {
     return x.gap < y.gap || (x.gap == y.gap && (x.a < y.a || (x.a == y.a && x.b < y.b)));
   });

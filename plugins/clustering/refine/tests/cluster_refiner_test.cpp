@@ -134,6 +134,31 @@ TEST(ClusterRefiner, JoinsATorsoCutFromItsLegs) {
   EXPECT_EQ(out.members(0).size(), legs.size() + torso.size());
 }
 
+TEST(ClusterRefiner, JoinsPiecesWhereverTheyLie) {
+  // Join candidates are found through a grid of buckets: pieces on either side of a bucket
+  // border, at negative coordinates too, are still found, and so are pieces among many others.
+  // Every 2 cm along a line in each quadrant: some of the pairs straddle a border in x, in y
+  // or in both.
+  std::vector<std::pair<float, float>> at;
+  for (int k = 0; k < 75; ++k) {
+    const float d = 0.02f * float(k);
+    at.insert(at.end(), {{6 + d, 2 + 0.7f * d}, {-6 - d, -2 + d}, {0.5f - d, -7 + 0.3f * d}, {-6 + 0.5f * d, 2 - d}});
+  }
+  for (const auto [x, y] : at) {
+    Scene s;
+    s.add_person(x, y);
+    std::vector<std::uint32_t> legs, torso;
+    for (std::uint32_t i : s.points_of({0})) {
+      const float z = s.xyz[3 * i + 2];
+      if (z < -0.1f) legs.push_back(i);
+      else if (z > 0.15f) torso.push_back(i);
+    }
+    const auto out = run(s, clusters_of({legs, torso}));
+    ASSERT_EQ(out.size(), 1u) << x << ", " << y;
+    EXPECT_EQ(out.members(0).size(), legs.size() + torso.size());
+  }
+}
+
 TEST(ClusterRefiner, JoinsTheTwoSidesOfARingBorder) {
   Scene s;
   s.add_person(8.6f, 0);
