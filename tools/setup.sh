@@ -13,7 +13,7 @@ packages=(
   libboost-dev libyaml-cpp-dev libeigen3-dev libfmt-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libpcl-dev libpcap-dev librosbag-storage-dev libsqlite3-dev
-  libsvm-dev libopencv-ml-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
+  libsvm-dev libopencv-ml-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev
   python3-matplotlib
   slurmctld slurmd slurm-client munge
 )

@@ -52,7 +52,12 @@ import json, sys
 r = json.load(open(sys.argv[1])); r["status"] = "running"; r["exit_code"] = -1
 json.dump(r, open(sys.argv[1], "w"))
 PY
-"$pnlidar" sweep sweep.yaml -o mixed --resume --executor slurm --quiet
+"$pnlidar" sweep sweep.yaml -o mixed --resume --executor slurm --quiet --time 00:05:00 --cpus-per-task 2 \
+  --sbatch=--comment=from-the-command-line
+resumed=$(ls mixed/slurm/array-*.sh | head -1)
+grep -q "^#SBATCH --array=0-0$" "$resumed" && grep -q "^#SBATCH --time=00:05:00$" "$resumed" \
+  && grep -q "^#SBATCH --cpus-per-task=2$" "$resumed" && grep -q "^#SBATCH --comment=from-the-command-line$" "$resumed" \
+  || fail "command-line Slurm settings: $(cat "$resumed")"
 grep -q '"executor": "slurm"' mixed/cells/euclidean__2/cell.json || fail "the lost cell did not rerun on Slurm"
 grep -q '"status": "done"' mixed/cells/euclidean__2/cell.json || fail "the lost cell: $(cat mixed/cells/euclidean__2/cell.json)"
 grep -q '"executor": "local"' mixed/cells/adaptive__1/cell.json || fail "a finished local cell was rerun"
