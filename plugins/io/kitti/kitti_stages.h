@@ -47,6 +47,8 @@ class KittiLabelSink : public Stage {
   std::filesystem::path dir_;          // empty: the run writes no files
   std::filesystem::path calib_dir_;    // per-frame calib/NNNNNN.txt files, or
   std::optional<kitti::KittiCalib> calib_;  // one calibration for every frame
+  std::string type_ = "Pedestrian";         // detections' KITTI type
+  double min_score_ = 0;
 };
 
 }  // namespace pnlidar::plugins

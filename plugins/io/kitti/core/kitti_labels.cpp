@@ -45,6 +45,7 @@ std::vector<KittiObject> parse_kitti_labels(std::string_view text, const std::st
     o.h = v[7], o.w = v[8], o.l = v[9];
     o.x = v[10], o.y = v[11], o.z = v[12];
     o.ry = v[13];
+    if (w.size() > 15) o.score = io::parse_finite_float(w[15], file, line_no, "score");
     if (o.type != "DontCare" && (o.h <= 0 || o.w <= 0 || o.l <= 0))
       io::fail_at(file, line_no, "h, w and l must be positive for a " + o.type);
     objects.push_back(std::move(o));
@@ -62,7 +63,10 @@ std::string format_kitti_label(const KittiObject& o) {
                 o.type.c_str(), double(o.truncated), o.occluded, double(o.alpha), double(o.bbox[0]),
                 double(o.bbox[1]), double(o.bbox[2]), double(o.bbox[3]), double(o.h), double(o.w), double(o.l),
                 double(o.x), double(o.y), double(o.z), double(o.ry));
-  return buf;
+  if (!o.score) return buf;
+  char score[32];
+  std::snprintf(score, sizeof score, " %.4f", double(*o.score));
+  return std::string(buf) + score;
 }
 
 std::optional<std::string> class_of_kitti_type(std::string_view type) {

@@ -23,14 +23,15 @@ struct KittiObject {
   float h = 0, w = 0, l = 0;              // metres
   float x = 0, y = 0, z = 0;              // bottom centre, rectified camera frame
   float ry = 0;                           // radians
+  std::optional<float> score;             // a detector's confidence: the 16th column of results
 };
 
-// 15 columns (16 with a detector's score, which is ignored). Throws std::runtime_error
+// 15 columns (16 with a detector's score, read into `score`). Throws std::runtime_error
 // "<file>:<line>: ..." on a malformed line.
 std::vector<KittiObject> parse_kitti_labels(std::string_view text, const std::string& file);
 std::vector<KittiObject> read_kitti_labels(const std::filesystem::path& file);
 
-// A line as the KITTI devkit writes it (2 decimals), without the newline.
+// A line as the KITTI devkit writes it (2 decimals; the score, when set, with 4), without the newline.
 std::string format_kitti_label(const KittiObject& o);
 
 // pnlidar's class for a KITTI type: lower case, Person_sitting -> "pedestrian", DontCare

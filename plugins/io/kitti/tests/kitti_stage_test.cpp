@@ -1,6 +1,8 @@
 // sources.kitti and sinks.kitti_labels through the stage harness, loading the built plugin.
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <fstream>
 #include <sstream>
 
@@ -10,6 +12,7 @@
 #include "core/kitti_boxes.h"
 #include "kitti_test_data.h"
 #include "pnlidar/testing/stage_harness.h"
+#include "pnlidar/types/detections.h"
 #include "pnlidar/types/ground_truth.h"
 #include "pnlidar/types/point_cloud.h"
 
@@ -206,6 +209,58 @@ TEST(KittiStages, LabelSinkWithCalibWritesCameraLabelsThatReadBack) {
   EXPECT_NEAR(back.centre[2], -0.8, 0.01);
   EXPECT_NEAR(kitti::wrap_angle(back.yaw), 0.0, 0.006);
   EXPECT_NEAR(back.height, 1.8, 0.005);
+}
+
+// Two clusters a classifier scored (0.9: a person; 0.2: not), and one it could not score yet.
+std::shared_ptr<Detections> sample_detections() {
+  auto cloud = std::make_shared<PointCloud>();
+  for (float z : {-1.7f, 0.1f}) cloud->points.push_back({9.7f, -0.3f, z, 1, 0, 0, 0}), cloud->points.push_back({10.3f, 0.3f, z, 1, 0, 0, 0});
+  for (float z : {-1.0f, 0.0f}) cloud->points.push_back({5, 5, z, 1, 0, 0, 0});
+  cloud->points.push_back({20, 0, 0, 1, 0, 0, 0});
+  auto clusters = std::make_shared<ClusterList>();
+  clusters->cloud = cloud;
+  clusters->add(std::vector<std::uint32_t>{0, 1, 2, 3});
+  clusters->add(std::vector<std::uint32_t>{4, 5});
+  clusters->add(std::vector<std::uint32_t>{6});
+  auto d = std::make_shared<Detections>();
+  d->header.sequence = 12;
+  d->clusters = clusters;
+  d->probability = {0.9f, 0.2f, std::numeric_limits<float>::quiet_NaN()};
+  d->human = {1, 0, 0};
+  return d;
+}
+
+TEST(KittiStages, LabelSinkWritesDetectionsWithTheirScores) {
+  ScratchDir out;
+  {
+    testing::StageHarness sink("type: sinks.kitti_labels\nparams: {dir: results}", {}, out.path());
+    sink.push("detections", sample_detections());
+    sink.run();
+  }
+  const std::string text = kitti::testing::read_text(out / "results/000012.txt");
+  EXPECT_THAT(text, HasSubstr("\nPedestrian 0.00 0 10.000 0.000 -0.800 0.60 0.60 1.80 0.0000 4 0.9000\n"));
+  EXPECT_THAT(text, HasSubstr(" 2 0.2000\n"));  // below the threshold too: the evaluation sweeps the score
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 3);  // the header and two lines; no score, no line
+  // In the camera frame, the score is the 16th column, which the reader takes back.
+  const fs::path calib = out.write("calib.txt", kitti::testing::calib_text());
+  {
+    testing::StageHarness sink("type: sinks.kitti_labels\nparams: {dir: cam, min_score: 0.5, calib: '" + calib.string() + "'}", {},
+                               out.path());
+    sink.push("detections", sample_detections());
+    sink.run();
+  }
+  const auto labels = kitti::read_kitti_labels(out / "cam/000012.txt");
+  ASSERT_EQ(labels.size(), 1u);
+  ASSERT_TRUE(labels[0].score.has_value());
+  EXPECT_FLOAT_EQ(*labels[0].score, 0.9f);
+}
+
+TEST(KittiStages, LabelSinkRefusesTruthAndDetectionsInOneInstance) {
+  ScratchDir out;
+  testing::StageHarness sink("type: sinks.kitti_labels", {}, out.path());
+  sink.push("truth", std::make_shared<GroundTruth>(sample_truth()));
+  sink.push("detections", sample_detections());
+  EXPECT_THROW(sink.run(), RuntimeError);
 }
 
 TEST(KittiStages, LabelSinkRejectsABadCalibAtOpen) {
