@@ -81,3 +81,8 @@ set_tests_properties(cli.sweep_slurm PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77 
 add_test(NAME cli.shipped_sweeps
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/sweep/shipped_sweeps_test.sh" "$<TARGET_FILE:pnlidar>" "${PROJECT_SOURCE_DIR}")
 set_tests_properties(cli.shipped_sweeps PROPERTIES TIMEOUT 60)
+# `pnlidar view`: a finished run's saved bird's-eye frames drawn again.
+add_test(NAME cli.view
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/view_test.sh" "$<TARGET_FILE:pnlidar>" "${PROJECT_SOURCE_DIR}"
+                 "${CMAKE_CURRENT_BINARY_DIR}/view")
+set_tests_properties(cli.view PROPERTIES TIMEOUT 120)

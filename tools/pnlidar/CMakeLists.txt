@@ -7,7 +7,7 @@ target_link_libraries(pnlidar_sweep PUBLIC pnlidar::framework nlohmann_json::nlo
 set_target_properties(pnlidar_sweep PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(pnlidar main.cpp inspect_commands.cpp run_command.cpp convert_commands.cpp train_command.cpp progress.cpp
-  sweep_command.cpp report_command.cpp)
+  sweep_command.cpp report_command.cpp view_command.cpp)
 target_link_libraries(pnlidar PRIVATE pnlidar::framework pnlidar_sweep CLI11::CLI11)
 # Installed, the tool finds libpnlidar.so relative to itself, under whatever prefix the tree
 # is installed to (and the framework then finds its plugins relative to the library).

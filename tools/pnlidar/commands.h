@@ -83,6 +83,18 @@ struct ReportOptions {
 // Runs tools/sweep_report.py (python3 with matplotlib) on a sweep's folder.
 int report_sweep(const ReportOptions& options);
 
+struct ViewOptions {
+  std::filesystem::path run;      // a run's --output folder
+  std::optional<std::uint64_t> frame;  // one frame (header.sequence); none: every saved one
+  std::filesystem::path output;   // empty: <run>/<bev dir>/view
+  std::string stage;              // which sinks.bev stage; empty: the first that saved its frames
+  std::optional<int> size;        // redraw at another size (px) ...
+  std::optional<double> range;    // ... or range (m)
+  bool mp4 = false;               // one MP4 of the frames instead of PNGs
+};
+// Draws a finished run's saved bird's-eye frames (sinks.bev save_scenes) without running it.
+int view_run(const CommonOptions& common, const ViewOptions& options);
+
 // "pcd", "kitti", "pcap", "rosbag", or "" when the path does not tell.
 std::string detect_format(const std::filesystem::path& input);
 // Where shipped scenarios are looked for by name.

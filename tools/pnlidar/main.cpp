@@ -91,6 +91,17 @@ int main(int argc, char** argv) {
   reportcmd->add_option("--output,-o", rep.output, "Where to write (default: the sweep folder)");
   reportcmd->add_flag("--no-plots", rep.no_plots, "Tables only (no matplotlib needed)");
 
+  ViewOptions vw;
+  auto* viewcmd = app.add_subcommand("view", "Draw a finished run's saved bird's-eye frames again, without running it");
+  viewcmd->add_option("run", vw.run, "A run's --output folder (its sinks.bev had save_scenes: true)")->required();
+  viewcmd->add_option("--frame", vw.frame, "One frame, by its number (header.sequence); default: every saved one");
+  viewcmd->add_option("--output,-o", vw.output, "Where to write (default: <run>/<bev dir>/view)");
+  viewcmd->add_option("--stage", vw.stage, "Which sinks.bev stage (default: the first that saved its frames)");
+  viewcmd->add_option("--size", vw.size, "Image side in pixels (default: as drawn)")->check(CLI::Range(64, 8192));
+  viewcmd->add_option("--range", vw.range, "Metres from the sensor to the edge (default: as drawn)")
+      ->check(CLI::PositiveNumber);
+  viewcmd->add_flag("--mp4", vw.mp4, "One MP4 of the frames instead of PNGs");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -112,6 +123,7 @@ int main(int argc, char** argv) {
     if (*traincmd) return train(common, trn);
     if (*sweepcmd) return run_sweep(common, swp);
     if (*reportcmd) return report_sweep(rep);
+    if (*viewcmd) return view_run(common, vw);
   } catch (const std::exception& e) {
     // Every command handles its own errors; this is the last line of defence.
     std::fprintf(stderr, "pnlidar: %s\n", e.what());

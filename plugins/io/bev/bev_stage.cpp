@@ -11,8 +11,11 @@
 #include <opencv2/videoio.hpp>
 #endif
 
+#include "bev_scene_payload.h"
+#include "bev_stages.h"
 #include "core/bev_renderer.h"
 #include "core/placement.h"
+#include "core/scene_file.h"
 #include "pnlidar/plugin.h"
 #include "pnlidar/types/detections.h"
 #include "pnlidar/types/ground_truth.h"
@@ -48,6 +51,9 @@ class BevSink : public Stage {
         .optional_port();
     c.input<GroundTruth>("truth", "labelled objects: people of `classes` drawn, and detections checked").optional_port();
     c.input<TrackList>("tracks", "tracks (e.g. trackers.ukf's people): id, trail, velocity").optional_port();
+    c.input<BevScenePayload>("scene", "a frame saved earlier (sources.bev_scenes): drawn as it is, the other inputs "
+                                      "unused")
+        .optional_port();
     c.param("dir", "bev").doc("folder under the run's output folder");
     c.param("format", "png").choices({"png", "mp4", "both"}).doc("a PNG per drawn frame, one MP4 of the run, or both");
     c.param<std::int64_t>("every", 1).range(1, 1000000).doc("draw every n-th frame (trails and paths follow every frame)");
@@ -63,6 +69,9 @@ class BevSink : public Stage {
     c.param<double>("min_iou", 0.5).range(0, 1).doc("a detection is a true positive above this 3-D IoU with a person");
     c.param<bool>("legend", true).doc("draw the legend");
     c.param("title", "").doc("text before the frame number (default: none)");
+    c.param<bool>("save_scenes", false)
+        .doc("also keep each drawn frame in <dir>/scenes/<frame>.bev, for `pnlidar view` (about 12 bytes a point)");
+    c.param<bool>("saved_style", true).doc("a saved scene is drawn with the size, range and colours it was drawn with");
   }
 
   static void validate(const Params& p, std::vector<ParamIssue>& issues) {
@@ -84,6 +93,8 @@ class BevSink : public Stage {
     style.z_high = float(p.get<double>("z_high"));
     style.legend = p.get<bool>("legend");
     renderer_.emplace(style);
+    save_scenes_ = p.get<bool>("save_scenes");
+    saved_style_ = p.get<bool>("saved_style");
     const std::string format = p.get<std::string>("format");
     png_ = format != "mp4";
     mp4_ = format != "png";
@@ -102,9 +113,11 @@ class BevSink : public Stage {
     }
     dir_ = ctx.output_dir() / p.get<std::string>("dir");
     std::filesystem::create_directories(dir_);
+    if (save_scenes_) std::filesystem::create_directories(dir_ / "scenes");
   }
 
   void process(FrameContext& f) override {
+    if (const auto saved = f.in_ptr<BevScenePayload>("scene")) return redraw(*saved);
     const auto cloud = f.in_ptr<PointCloud>("cloud");
     const auto clusters = f.in_ptr<ClusterList>("clusters");
     const auto detections = f.in_ptr<Detections>("detections");
@@ -215,8 +228,23 @@ class BevSink : public Stage {
     }
   }
 
-  void write(const bev::Scene& scene) {
+  void redraw(const BevScenePayload& saved) {
+    if (dir_.empty()) return;
+    if (saved_style_) {
+      const bev::Style& now = renderer_->style();
+      const bev::Style& then = saved.style;
+      if (now.size_px != then.size_px || now.range_m != then.range_m || now.z_low != then.z_low ||
+          now.z_high != then.z_high || now.legend != then.legend || now.ring_step_m != then.ring_step_m ||
+          now.max_trail_step_m != then.max_trail_step_m)
+        renderer_.emplace(then);
+    }
+    write(saved.scene, false);
+  }
+
+  void write(const bev::Scene& scene, bool save = true) {
     renderer_->render(scene, image_);
+    if (save && save_scenes_)
+      bev::write_scene_file(dir_ / "scenes" / fmt::format("{:06d}.bev", scene.sequence), scene, renderer_->style());
     if (png_) {
       const std::filesystem::path file = dir_ / fmt::format("{:06d}.png", scene.sequence);
       if (!cv::imwrite(file.string(), image_)) throw std::runtime_error(fmt::format("{}: cannot write", file.string()));
@@ -237,6 +265,7 @@ class BevSink : public Stage {
   }
 
   std::optional<bev::BevRenderer> renderer_;
+  bool save_scenes_ = false, saved_style_ = true;
   std::filesystem::path dir_;
   bool png_ = true, mp4_ = false;
   std::uint64_t every_ = 1, frames_seen_ = 0, drawn_ = 0, first_ = 0;
@@ -257,4 +286,5 @@ class BevSink : public Stage {
 
 PNLIDAR_PLUGIN(io_bev, "Bird's-eye view pictures and videos of a pipeline") {
   registrar.add<pnlidar::plugins::BevSink>("sinks.bev");
+  registrar.add<pnlidar::plugins::BevScenesSource>("sources.bev_scenes");
 }

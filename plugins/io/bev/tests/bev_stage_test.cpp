@@ -130,6 +130,18 @@ TEST(BevSink, DrawsWhateverIsWiredAndNothingWithoutAnOutputFolder) {
   EXPECT_EQ(none.metrics()["stage"]["frames_drawn"], 0);
 }
 
+TEST(BevSink, KeepsEachDrawnFrameForLaterWhenAsked) {
+  testing::ScratchDir dir;
+  {
+    testing::StageHarness h("type: sinks.bev\nparams: {every: 2, save_scenes: true}", {}, dir.path());
+    for (std::uint64_t k = 0; k < 3; ++k) feed(h, frame(k));
+    h.close();
+  }
+  EXPECT_TRUE(std::filesystem::exists(dir / "bev" / "scenes" / "000000.bev"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "bev" / "scenes" / "000002.bev"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "bev" / "scenes" / "000001.bev"));
+}
+
 TEST(BevSink, RefusesAnEmptyColourScale) {
   EXPECT_FALSE(testing::StageHarness::validate("type: sinks.bev\nparams: {z_low: 1, z_high: 1}").empty());
 }
