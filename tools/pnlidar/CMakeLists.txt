@@ -1,7 +1,8 @@
 # The sweep's own code: reading and expanding sweep files, the cells' records, the executors.
 add_library(pnlidar_sweep STATIC
   sweep/sweep_parse.cpp sweep/sweep_cells.cpp sweep/sweep_check.cpp sweep/metric_path.cpp
-  sweep/cell_record.cpp sweep/local_executor.cpp sweep/slurm_executor.cpp)
+  sweep/cell_record.cpp sweep/local_executor.cpp sweep/slurm_executor.cpp sweep/sweep_progress.cpp
+  sweep/metric_check.cpp)
 target_include_directories(pnlidar_sweep PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(pnlidar_sweep PUBLIC pnlidar::framework nlohmann_json::nlohmann_json fmt::fmt)
 set_target_properties(pnlidar_sweep PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -17,8 +17,9 @@
 #include "pnlidar/registry.h"
 #include "sweep/cell_record.h"
 #include "sweep/executors.h"
-#include "sweep/metric_path.h"
+#include "sweep/metric_check.h"
 #include "sweep/sweep_check.h"
+#include "sweep/sweep_progress.h"
 #include "sweep/sweep_spec.h"
 
 namespace pnlidar::cli {
@@ -162,103 +163,17 @@ void set_aside(const fs::path& out, const CellRecord& r) {
   fs::rename(dir, to);
 }
 
-class Progress {
- public:
-  Progress(std::string name, std::size_t total, std::size_t done, int workers, bool enabled)
-      : name_(std::move(name)), total_(total), done_(done), workers_(std::max(1, workers)), enabled_(enabled),
-        tty_(::isatty(STDERR_FILENO)) {}
-  void started() { ++running_, draw(); }
-  void finished(bool ok, double seconds) {
-    running_ = running_ > 0 ? running_ - 1 : 0;
-    (ok ? done_ : failed_) += 1;
-    seconds_ += seconds, ++timed_;
-    draw();
-  }
-  void draw(bool force = false) {
-    if (!enabled_) return;
-    const std::string line = fmt::format("sweep {}: {}/{} done, {} running, {} failed{}", name_, done_, total_,
-                                         running_, failed_, eta());
-    if (line == last_ && !force) return;
-    last_ = line;
-    std::fprintf(stderr, tty_ ? "\r%s\033[K" : "%s\n", line.c_str());
-  }
-  void end() {
-    if (enabled_ && tty_) std::fprintf(stderr, "\n");
-  }
-
- private:
-  std::string eta() const {
-    const std::size_t left = total_ - std::min(total_, done_ + failed_);
-    if (timed_ == 0 || left == 0) return "";
-    const int s = int(double(left) * seconds_ / double(timed_) / double(std::min<std::size_t>(workers_, left)));
-    return s >= 60 ? fmt::format(", ETA {}m{:02}s", s / 60, s % 60) : fmt::format(", ETA {}s", s);
-  }
-  std::string name_, last_;
-  std::size_t total_, done_, failed_ = 0, running_ = 0, timed_ = 0;
-  double seconds_ = 0;
-  std::size_t workers_;
-  bool enabled_, tty_;
-};
-
 double seconds_since(const std::chrono::steady_clock::time_point& t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
-
-nlohmann::json read_json(const fs::path& f) {
-  std::ifstream in(f);
-  if (!in) return nlohmann::json::object();
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception&) {
-    return nlohmann::json::object();
-  }
-}
-
-// Every metric must be in some cell. Checked on the first finished cell of each base
-// pipeline (the pipelines of one sweep may name their evaluators differently); once each has
-// one, a metric found in none is reported, with what that cell has instead, and no more cells
-// start.
-class MetricCheck {
- public:
-  explicit MetricCheck(const Plan& p) : plan_(p), found_(p.spec.metrics.size(), false), problem_(found_.size()) {
-    for (const Cell& c : p.cells) waiting_.insert(c.pipeline);
-  }
-  // Returns false once a metric is known to be missing.
-  bool add(std::size_t pipeline, const fs::path& dir, const std::string& cell) {
-    if (!waiting_.erase(pipeline)) return ok_;
-    const nlohmann::json m = read_json(dir / "metrics.json"), t = read_json(dir / "timings.json");
-    for (std::size_t i = 0; i < found_.size(); ++i) {
-      const MetricLookup l = lookup_metric(m, t, plan_.spec.metrics[i].path);
-      if (l.found) found_[i] = true;
-      else if (problem_[i].empty()) problem_[i] = fmt::format("not in cell {}: {}", cell, l.problem);
-    }
-    if (!waiting_.empty()) return ok_;
-    for (std::size_t i = 0; i < found_.size(); ++i) {
-      if (found_[i]) continue;
-      const Metric& metric = plan_.spec.metrics[i];
-      std::fprintf(stderr, "\n%s: metric '%s' is %s\n", metric.where.str().c_str(), metric.path.c_str(),
-                   problem_[i].c_str());
-      ok_ = false;
-    }
-    return ok_;
-  }
-  bool ok() const { return ok_; }
-
- private:
-  const Plan& plan_;
-  std::set<std::size_t> waiting_;  // base pipelines without a checked cell yet
-  std::vector<bool> found_;
-  std::vector<std::string> problem_;
-  bool ok_ = true;
-};
 
 struct Session {
   Plan& plan;
   const SweepOptions& o;
   std::vector<std::size_t> todo;
-  Progress progress;
+  SweepProgress progress;
   std::vector<std::chrono::steady_clock::time_point> start;
-  MetricCheck metrics{plan};
+  MetricCheck metrics{plan.spec.metrics, plan.cells};
   std::size_t failed = 0, killed = 0;
 
   fs::path dir(std::size_t job) const { return o.output / "cells" / plan.cells[todo[job]].name; }
@@ -336,7 +251,7 @@ int execute(Plan& plan, const SweepOptions& o, std::vector<std::size_t> todo, st
                       : plan.spec.workers ? *plan.spec.workers
                                           : int(std::max(1u, std::thread::hardware_concurrency()));
   Session s{plan, o, std::move(todo),
-            Progress(plan.spec.name.empty() ? o.file.stem().string() : plan.spec.name, plan.cells.size(),
+            SweepProgress(plan.spec.name.empty() ? o.file.stem().string() : plan.spec.name, plan.cells.size(),
                      finished_before, workers, !o.quiet),
             {}};
   s.start.resize(s.todo.size());

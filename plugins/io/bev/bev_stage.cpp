@@ -154,7 +154,8 @@ class BevSink : public Stage {
     if (video_) video_->release();
 #endif
     if (!dir_.empty())
-      ctx.log().info("{} frames drawn into {}{}", drawn_, dir_.string(), mp4_ ? " (bev.mp4)" : "");
+      ctx.log().info("{} frame{} drawn into {}{}", drawn_, drawn_ == 1 ? "" : "s", dir_.string(),
+                     mp4_ ? " (bev.mp4)" : "");
   }
 
   nlohmann::json metrics() const override {
