@@ -97,6 +97,8 @@ int view_run(const CommonOptions& common, const ViewOptions& options);
 
 // "pcd", "kitti", "pcap", "rosbag", or "" when the path does not tell.
 std::string detect_format(const std::filesystem::path& input);
+// A string as a double-quoted YAML scalar, for the pipelines the commands write themselves.
+std::string yaml_quoted(const std::string& s);
 // Where shipped scenarios are looked for by name.
 std::vector<std::filesystem::path> shipped_scenario_dirs();
 

@@ -25,14 +25,6 @@ namespace {
 namespace fs = std::filesystem;
 
 // YAML-quotes a path or name for the generated pipeline.
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
 
 // Sources without ground truth (raw sensor captures) leave the sink's truth input unwired.
 std::string to_pcd_pipeline(const std::string& name, std::uint64_t seed, const std::string& source_type,
@@ -163,10 +155,10 @@ std::vector<fs::path> shipped_scenario_dirs() {
 int simulate(const CommonOptions& common, const SimulateOptions& o) {
   std::optional<fs::path> scenario = find_scenario(o.scenario);
   if (!scenario) return kExitConfig;
-  std::string params = "scenario: " + quoted(scenario->string());
+  std::string params = "scenario: " + yaml_quoted(scenario->string());
   if (o.frames) params += fmt::format(", frames: {}", *o.frames);
   if (o.seed) params += fmt::format(", seed: {}", *o.seed);
-  if (!o.sensor.empty()) params += ", sensor: " + quoted(o.sensor);
+  if (!o.sensor.empty()) params += ", sensor: " + yaml_quoted(o.sensor);
   return run_conversion(common, "simulate " + o.scenario, "simulate", o.seed.value_or(0), "sources.simulator", params,
                         o.output, o.frames, o.quiet);
 }
@@ -201,7 +193,7 @@ int convert(const CommonOptions& common, const ConvertOptions& o) {
                  o.input.string().c_str());
     return kExitConfig;
   }
-  std::string params = it->second.second + ": " + quoted(fs::absolute(o.input).string());
+  std::string params = it->second.second + ": " + yaml_quoted(fs::absolute(o.input).string());
   return run_conversion(common, "convert " + o.input.string(), "convert", 0, it->second.first, params, o.output,
                         o.frames, o.quiet);
 }

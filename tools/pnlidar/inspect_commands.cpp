@@ -145,4 +145,13 @@ int validate_pipeline_file(const CommonOptions& common, const std::filesystem::p
   }
 }
 
+std::string yaml_quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
 }  // namespace pnlidar::cli

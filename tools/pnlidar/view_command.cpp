@@ -15,12 +15,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string yaml_string(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
-
 // The scenes folder of the run's first sinks.bev stage that saved them (or of `stage`).
 std::optional<fs::path> scenes_of(const fs::path& run, const std::string& stage, std::string& why) {
   std::ifstream in(run / "run.json");
@@ -61,7 +55,7 @@ std::string view_pipeline(const fs::path& scenes, const ViewOptions& o) {
       "schema: pnlidar.pipeline/v1\nname: view\nstages:\n"
       "  - name: scenes\n    type: sources.bev_scenes\n    params: {{dir: {}, sequence_range: {}}}\n"
       "  - name: view\n    type: sinks.bev\n    inputs: {{scene: scenes.scene}}\n    params: {{{}}}\n",
-      yaml_string(scenes.string()), range, sink);
+      yaml_quoted(scenes.string()), range, sink);
 }
 
 }  // namespace
