@@ -35,6 +35,7 @@ find_package(Boost 1.74 REQUIRED COMPONENTS headers)
 
 include(PnlidarPlugin)
 include(PnlidarMachineLearning)
+include(PnlidarRos)
 
 # Before the plugins: each plugin folder registers its own tests.
 if(PNLIDAR_BUILD_TESTS)
@@ -46,6 +47,9 @@ endif()
 add_subdirectory(framework)
 add_subdirectory(tools/pnlidar)
 add_subdirectory(plugins)
+if(PNLIDAR_ROS_FOUND)
+  add_subdirectory(tools/pnlidar_ros)
+endif()
 if(PNLIDAR_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

@@ -16,6 +16,8 @@ packages=(
   libsvm-dev libopencv-ml-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev
   python3-matplotlib
   slurmctld slurmd slurm-client munge
+  ros-core-dev libroscpp-dev libsensor-msgs-dev libvisualization-msgs-dev libgeometry-msgs-dev
+  libnav-msgs-dev libtf2-ros-dev librosbag-dev python3-rosbag python3-rostopic
 )
 
 missing=()

@@ -27,8 +27,14 @@ namespace fs = std::filesystem;
 // YAML-quotes a path or name for the generated pipeline.
 
 // Sources without ground truth (raw sensor captures) leave the sink's truth input unwired.
-std::string to_pcd_pipeline(const std::string& name, std::uint64_t seed, const std::string& source_type,
-                            const std::string& source_params, bool with_truth) {
+// An output ending in .bag is a ROS 1 bag (sinks.rosbag: PointCloud2 and the pose as /tf),
+// anything else a folder of PCD files with L-CAS labels (sinks.pcd).
+std::string conversion_pipeline(const std::string& name, std::uint64_t seed, const std::string& source_type,
+                                const std::string& source_params, bool with_truth, const fs::path& output) {
+  const bool bag = output.extension() == ".bag";
+  const std::string sink = bag ? "sinks.rosbag" : "sinks.pcd";
+  const std::string inputs = bag ? "cloud: source.cloud" : fmt::format("cloud: source.cloud{}", with_truth ? ", truth: source.truth" : "");
+  const std::string params = bag ? "file: " + yaml_quoted(fs::absolute(output).string()) : std::string("dir: \".\"");
   return fmt::format(R"(schema: pnlidar.pipeline/v1
 name: {}
 seed: {}
@@ -37,15 +43,15 @@ stages:
     type: {}
     params: {{{}}}
   - name: write
-    type: sinks.pcd
-    inputs: {{cloud: source.cloud{}}}
-    params: {{dir: "."}}
+    type: {}
+    inputs: {{{}}}
+    params: {{{}}}
 )",
-                     name, seed, source_type, source_params, with_truth ? ", truth: source.truth" : "");
+                     name, seed, source_type, source_params, sink, inputs, params);
 }
 
 // Runs source -> sinks.pcd frame by frame and writes <output>/index.csv with the point
-// count of every frame written.
+// count of every frame written; or source -> sinks.rosbag into the <output>.bag file.
 int run_conversion(const CommonOptions& common, const std::string& label, const std::string& name,
                    std::uint64_t seed, const std::string& source_type, const std::string& source_params,
                    const fs::path& output, std::optional<std::uint64_t> frames, bool quiet) {
@@ -58,7 +64,8 @@ int run_conversion(const CommonOptions& common, const std::string& label, const 
   load.plugin_paths.clear();
   const StageTypeInfo* source = registry.find(source_type);
   bool with_truth = source && source->contract.find_output("truth");
-  std::string pipeline = to_pcd_pipeline(name, seed, source_type, source_params, with_truth);
+  std::string pipeline = conversion_pipeline(name, seed, source_type, source_params, with_truth, output);
+  const bool bag = output.extension() == ".bag";
   std::optional<ValidatedPipeline> vp;
   try {
     vp = load_pipeline_text(pipeline, label, load, registry);
@@ -67,13 +74,14 @@ int run_conversion(const CommonOptions& common, const std::string& label, const 
     return kExitConfig;
   }
   std::error_code ec;
-  fs::create_directories(output, ec);
+  const fs::path folder = bag ? fs::absolute(output).parent_path() : output;
+  fs::create_directories(folder, ec);
   if (ec) {
-    std::fprintf(stderr, "%s: cannot create the output folder: %s\n", output.string().c_str(), ec.message().c_str());
+    std::fprintf(stderr, "%s: cannot create the output folder: %s\n", folder.string().c_str(), ec.message().c_str());
     return kExitConfig;
   }
   ExecutorOptions exec;
-  exec.output_dir = output;
+  exec.output_dir = bag ? fs::path() : output;
   ProgressBar bar(!quiet && ::isatty(STDERR_FILENO));
   std::uint64_t expected = 0;
   exec.on_frame = [&](const Progress& p) {
@@ -107,15 +115,15 @@ int run_conversion(const CommonOptions& common, const std::string& label, const 
   // Whatever happened, the frames written so far are listed.
   try {
     executor.close();
-    write_file_atomically(output / "index.csv", index);
+    if (!bag) write_file_atomically(output / "index.csv", index);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s\n", e.what());
     code = kExitRuntime;
   }
   bar.finish();
   if (!quiet)
-    std::cout << fmt::format("{}: wrote {} frames ({} points) to {} (index.csv lists the points per frame)\n",
-                             label, written, points, output.string());
+    std::cout << fmt::format("{}: wrote {} frames ({} points) to {}{}\n", label, written, points, output.string(),
+                             bag ? "" : " (index.csv lists the points per frame)");
   return code;
 }
 

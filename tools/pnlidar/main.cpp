@@ -44,18 +44,18 @@ int main(int argc, char** argv) {
                    "Continue the run in --output: stages read back what they saved (samples, models)");
 
   SimulateOptions sim;
-  auto* simulatecmd = app.add_subcommand("simulate", "Render a simulator scenario to PCD files with L-CAS labels");
+  auto* simulatecmd = app.add_subcommand("simulate", "Render a simulator scenario to PCD files with L-CAS labels, or to a ROS 1 bag");
   simulatecmd->add_option("scenario", sim.scenario, "Scenario file, or the name of a shipped one (e.g. tiny)")->required();
-  simulatecmd->add_option("--output,-o", sim.output, "Folder to write into")->required();
+  simulatecmd->add_option("--output,-o", sim.output, "Folder to write PCD files into, or a .bag file (ROS 1: PointCloud2 and /tf)")->required();
   simulatecmd->add_option("--frames,-n", sim.frames, "Frames to render (default: the whole scenario)");
   simulatecmd->add_option("--seed", sim.seed, "Noise seed");
   simulatecmd->add_option("--sensor", sim.sensor, "vlp16, hdl32e, hdl64e, os1-64 or os1-128 (default: the scenario's)");
   simulatecmd->add_flag("--quiet,-q", sim.quiet, "No progress bar or summary");
 
   ConvertOptions conv;
-  auto* convertcmd = app.add_subcommand("convert", "Read any supported input and write PCD files with L-CAS labels");
+  auto* convertcmd = app.add_subcommand("convert", "Read any supported input and write PCD files with L-CAS labels, or a ROS 1 bag");
   convertcmd->add_option("input", conv.input, "A PCD folder or file, a KITTI folder, a .pcap or a .bag")->required();
-  convertcmd->add_option("--output,-o", conv.output, "Folder to write into")->required();
+  convertcmd->add_option("--output,-o", conv.output, "Folder to write PCD files into, or a .bag file (ROS 1: PointCloud2 and /tf)")->required();
   convertcmd->add_option("--format", conv.format, "pcd, kitti, pcap or rosbag (default: from the input)")
       ->check(CLI::IsMember({"pcd", "kitti", "pcap", "rosbag"}));
   convertcmd->add_option("--frames,-n", conv.frames, "Stop after this many frames");

@@ -18,7 +18,10 @@ struct FrameHeader {
   double stamp = 0;            // seconds (source time base)
   Pose3 sensor_pose;           // world frame; identity when the source has no odometry
   bool has_pose = false;
-  std::string sensor;          // e.g. "vlp16"
+  std::string sensor;          // e.g. "vlp16"; a live ROS source puts the message's frame_id here
+  // When a live source received the scan: CLOCK_MONOTONIC seconds (std::chrono::steady_clock
+  // on Linux), so a sink can tell the latency from message-in to its output. 0 from files.
+  double received = 0;
 };
 
 }  // namespace pnlidar

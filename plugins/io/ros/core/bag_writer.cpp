@@ -1,0 +1,92 @@
+#include "bag_writer.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <nav_msgs/Odometry.h>
+#include <rosbag/bag.h>
+#include <tf2_msgs/TFMessage.h>
+
+#include "cloud_messages_ros.h"
+
+namespace pnlidar::roslive {
+
+namespace {
+
+geometry_msgs::Quaternion quaternion(double roll, double pitch, double yaw) {
+  const double cr = std::cos(roll / 2), sr = std::sin(roll / 2), cp = std::cos(pitch / 2), sp = std::sin(pitch / 2),
+               cy = std::cos(yaw / 2), sy = std::sin(yaw / 2);
+  geometry_msgs::Quaternion q;
+  q.w = cr * cp * cy + sr * sp * sy;
+  q.x = sr * cp * cy - cr * sp * sy;
+  q.y = cr * sp * cy + sr * cp * sy;
+  q.z = cr * cp * sy - sr * sp * cy;
+  return q;
+}
+
+geometry_msgs::TransformStamped transform(const StampedPose& p, const std::string& parent, const std::string& child) {
+  geometry_msgs::TransformStamped t;
+  t.header.stamp = to_ros_time(p.stamp);
+  t.header.frame_id = parent;
+  t.child_frame_id = child;
+  t.transform.translation.x = p.x;
+  t.transform.translation.y = p.y;
+  t.transform.translation.z = p.z;
+  t.transform.rotation = quaternion(p.roll, p.pitch, p.yaw);
+  return t;
+}
+
+}  // namespace
+
+struct BagWriter::Impl {
+  rosbag::Bag bag;
+  sensor_msgs::PointCloud2 message;
+};
+
+BagWriter::BagWriter(const std::string& file) : impl_(std::make_unique<Impl>()) {
+  try {
+    impl_->bag.open(file, rosbag::bagmode::Write);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(file + ": cannot write a bag: " + e.what());
+  }
+}
+
+BagWriter::~BagWriter() {
+  try {
+    close();
+  } catch (...) {
+    // A destructor never throws; close() reports to callers that call it.
+  }
+}
+
+void BagWriter::write_points(const std::string& topic, const CloudPoint* points, std::size_t n, double stamp,
+                             const std::string& frame_id, std::uint32_t seq) {
+  fill_points_message(points, n, stamp, frame_id, impl_->message);
+  impl_->message.header.seq = seq;
+  impl_->bag.write(topic, impl_->message.header.stamp, impl_->message);
+}
+
+void BagWriter::write_tf(const StampedPose& pose, const std::string& parent, const std::string& child) {
+  tf2_msgs::TFMessage tf;
+  tf.transforms.push_back(transform(pose, parent, child));
+  impl_->bag.write("/tf", tf.transforms[0].header.stamp, tf);
+}
+
+void BagWriter::write_odometry(const std::string& topic, const StampedPose& pose, const std::string& parent,
+                               const std::string& child) {
+  const geometry_msgs::TransformStamped t = transform(pose, parent, child);
+  nav_msgs::Odometry o;
+  o.header = t.header;
+  o.child_frame_id = child;
+  o.pose.pose.position.x = pose.x;
+  o.pose.pose.position.y = pose.y;
+  o.pose.pose.position.z = pose.z;
+  o.pose.pose.orientation = t.transform.rotation;
+  impl_->bag.write(topic, t.header.stamp, o);
+}
+
+void BagWriter::close() {
+  if (impl_->bag.isOpen()) impl_->bag.close();
+}
+
+}  // namespace pnlidar::roslive
