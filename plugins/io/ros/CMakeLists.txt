@@ -55,6 +55,13 @@ if(PNLIDAR_BUILD_TESTS)
   target_link_libraries(ros_cloud_roundtrip_test PRIVATE pnlidar_ros_messages_core pnlidar_velodyne_core
                         GTest::gtest_main)
   gtest_discover_tests(ros_cloud_roundtrip_test DISCOVERY_TIMEOUT 60)
+  add_executable(ros_live_decoder_test tests/live_decoder_test.cpp live_decoder.cpp
+                 "${PNLIDAR_VELODYNE_TEST_SUPPORT_DIR}/synthetic_packets.cpp")
+  target_include_directories(ros_live_decoder_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}"
+                             "${PNLIDAR_VELODYNE_TEST_SUPPORT_DIR}")
+  target_link_libraries(ros_live_decoder_test PRIVATE pnlidar_velodyne_stage pnlidar_ros_messages_core
+                        GTest::gtest_main)
+  gtest_discover_tests(ros_live_decoder_test DISCOVERY_TIMEOUT 60)
 endif()
 
 if(PNLIDAR_BUILD_TESTS)
@@ -73,7 +80,7 @@ if(PNLIDAR_BUILD_TESTS)
                      "${CMAKE_BINARY_DIR}/ros")
     set_tests_properties(ros_node_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400 RUN_SERIAL TRUE)
   endif()
-  if(TARGET pnlidar_io_rosbag_writer AND TARGET pnlidar_io_rosbag)
+  if(TARGET pnlidar_io_rosbag_writer)  # sources.rosbag is built with the same library (io/velodyne)
     # simulate -> bag -> sources.rosbag: the scans and the /tf poses come back (no master needed).
     add_test(NAME ros_bag_roundtrip_test
              COMMAND bash "${PROJECT_SOURCE_DIR}/tests/ros/bag_roundtrip_test.sh" "$<TARGET_FILE:pnlidar>")
