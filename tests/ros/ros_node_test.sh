@@ -30,6 +30,14 @@ trap cleanup EXIT
 port=$((20000 + RANDOM % 20000))
 export ROS_MASTER_URI="http://localhost:$port" ROS_HOME="$work/ros_home" ROS_LOG_DIR="$work/ros_log"
 export ROS_PACKAGE_PATH="$package_root" ROS_IP=127.0.0.1
+# No master yet: a live pipeline fails at open, located, within master_timeout; it never hangs.
+set +e
+timeout -s KILL 60 "$cli" run "$root/pipelines/ros/live.yaml" --set source.master_timeout=1 >"$work/no_master.log" 2>&1
+code=$?
+set -e
+[ "$code" -eq 2 ] && grep -q "stage 'source' (sources.ros).*no ROS master at $ROS_MASTER_URI" "$work/no_master.log" || {
+  echo "FAIL: without a master: exit $code"; cat "$work/no_master.log"; exit 1; }
+
 roscore -p "$port" >"$work/roscore.log" 2>&1 &
 pids+=($!)
 for _ in $(seq 1 100); do

@@ -18,14 +18,15 @@ void ensure_ros(double master_timeout_s) {
     ros::init(remappings, "pnlidar_" + std::to_string(::getpid()),
               ros::init_options::NoSigintHandler | ros::init_options::NoRosout);
   }
-  if (!ros::isStarted()) ros::start();
-  if (!ros::master::check()) {
+  // Before ros::start(), which would wait for a master for ever.
+  if (!ros::isStarted()) {
     const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(master_timeout_s);
     while (!ros::master::check()) {
       if (ros::WallTime::now() > deadline)
         throw std::runtime_error("no ROS master at " + master_uri() + " (is roscore running? ROS_MASTER_URI)");
       ros::WallDuration(0.1).sleep();
     }
+    ros::start();
   }
 }
 
