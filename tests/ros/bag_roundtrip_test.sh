@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `pnlidar simulate <scene> -o x.bag` writes a bag that sources.rosbag reads back scan for
-# scan: `convert x.bag` gives the same point counts as simulating straight to PCD, and the
-# poses on /tf come back through sources.rosbag's tf lookup. No ROS master needed.
+# scan: `convert x.bag` gives the same point counts as simulating straight to PCD, a bag cut
+# short gives the scans before the cut, and the poses on /tf come back through
+# sources.rosbag's tf lookup. No ROS master needed.
 #   bag_roundtrip_test.sh <pnlidar>
 set -euo pipefail
 cli=$1
@@ -17,6 +18,18 @@ cut -d, -f4 "$work/direct/index.csv" >"$work/direct.points"
 cut -d, -f4 "$work/back/index.csv" >"$work/back.points"
 diff "$work/direct.points" "$work/back.points" >/dev/null || fail "point counts differ: $(diff "$work/direct.points" "$work/back.points" | head -5)"
 echo "$(($(wc -l <"$work/back.points") - 1)) scans read back with their point counts"
+
+# A bag cut short (a recording that did not end): convert writes every scan before the cut,
+# says the input is incomplete, and exits 0.
+cp "$work/tiny.bag" "$work/cut.bag"
+truncate -s $(($(stat -c %s "$work/tiny.bag") * 6 / 10)) "$work/cut.bag"
+"$cli" convert "$work/cut.bag" -o "$work/cut" >"$work/cut.log" 2>&1 || fail "convert of a cut bag exited $?: $(cat "$work/cut.log")"
+grep -q "warning: the input is incomplete (cut short at byte" "$work/cut.log" || fail "no incomplete-input warning: $(cat "$work/cut.log")"
+kept=$(($(wc -l <"$work/cut/index.csv") - 1))
+[ "$kept" -ge 8 ] && [ "$kept" -lt 20 ] || fail "$kept scans written from the cut bag"
+head -n $((kept + 1)) "$work/direct/index.csv" | cut -d, -f4 >"$work/direct_head.points"
+cut -d, -f4 "$work/cut/index.csv" | diff - "$work/direct_head.points" >/dev/null || fail "the scans before the cut differ"
+echo "cut bag: the $kept scans before the cut written, the input called incomplete"
 
 # The poses: a moving robot's, on /tf (odom -> velodyne), read back by sources.rosbag's tf
 # lookup, equal the simulator's.

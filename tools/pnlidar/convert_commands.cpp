@@ -50,6 +50,17 @@ stages:
                      name, seed, source_type, source_params, sink, inputs, params);
 }
 
+// A file cut short (a capture that crashed) is read up to the cut: the source says so in its
+// metrics, and the command says it once more at the end, with exit code 0.
+void warn_if_incomplete(const Executor& executor, const std::string& label, std::uint64_t written) {
+  const nlohmann::json metrics = executor.metrics();
+  const auto source = metrics.find("source");
+  if (source == metrics.end() || !source->value("incomplete", false)) return;
+  std::fprintf(stderr, "%s: warning: the input is incomplete (cut short at byte %s); the %llu frames before the cut "
+               "were written\n", label.c_str(), source->value("truncated_at_byte", nlohmann::json("?")).dump().c_str(),
+               static_cast<unsigned long long>(written));
+}
+
 // Runs source -> sinks.pcd frame by frame and writes <output>/index.csv with the point
 // count of every frame written; or source -> sinks.rosbag into the <output>.bag file.
 int run_conversion(const CommonOptions& common, const std::string& label, const std::string& name,
@@ -124,6 +135,7 @@ int run_conversion(const CommonOptions& common, const std::string& label, const 
   if (!quiet)
     std::cout << fmt::format("{}: wrote {} frames ({} points) to {}{}\n", label, written, points, output.string(),
                              bag ? "" : " (index.csv lists the points per frame)");
+  warn_if_incomplete(executor, label, written);
   return code;
 }
 

@@ -31,8 +31,8 @@ endif()
 # --- sources.rosbag -------------------------------------------------------------------------
 if(TARGET pnlidar_rosbag_storage)
   pnlidar_add_plugin(io_rosbag
-    SOURCES stages/rosbag_source.cpp io/ros1_bag.cpp
-    LIBRARIES pnlidar_velodyne_stage pnlidar_rosbag_storage)
+    SOURCES stages/rosbag_source.cpp io/ros1_bag.cpp io/ros1_bag_scan.cpp
+    LIBRARIES pnlidar_velodyne_stage pnlidar_rosbag_storage ${PNLIDAR_LIB_roslz4} ${PNLIDAR_LIB_bz2})
   if(PNLIDAR_BUILD_TESTS)
     add_executable(velodyne_rosbag_test tests/rosbag_source_test.cpp "${_support}/synthetic_packets.cpp")
     target_include_directories(velodyne_rosbag_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/tests" "${_support}")

@@ -73,7 +73,8 @@ find_path(PNLIDAR_RCPPUTILS_INCLUDE rcpputils/shared_library.hpp PATH_SUFFIXES r
 find_path(PNLIDAR_AMENT_INDEX_INCLUDE ament_index_cpp/get_resource.hpp PATH_SUFFIXES ament_index_cpp)
 set(_rosbag_libs)
 set(_rosbag_missing)
-foreach(_lib rosbag_storage roscpp_serialization rostime cpp_common console_bridge)
+# roslz4 and bz2 also decompress the chunks of bags read without their index (sources.rosbag).
+foreach(_lib rosbag_storage roscpp_serialization rostime cpp_common console_bridge roslz4 bz2)
   find_library(PNLIDAR_LIB_${_lib} ${_lib})
   if(PNLIDAR_LIB_${_lib})
     list(APPEND _rosbag_libs "${PNLIDAR_LIB_${_lib}}")

@@ -5,6 +5,8 @@
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 
+#include "ros1_bag_scan.hpp"
+
 namespace pnlidar::velodyne {
 
 struct Ros1BagReader::Impl {
@@ -15,19 +17,34 @@ struct Ros1BagReader::Impl {
   std::uint64_t index = 0;
   std::vector<std::uint8_t> buffer;
   std::string topic, datatype;
+  std::unique_ptr<Ros1BagScan> scan;  // a bag without its index, read record by record
 };
 
 Ros1BagReader::Ros1BagReader(std::filesystem::path file) : file_(std::move(file)), impl_(std::make_unique<Impl>()) {
   try {
     impl_->bag.open(file_.string(), rosbag::bagmode::Read);
-  } catch (const std::exception& e) {
-    throw BagError(file_.string() + ": cannot read as a ROS 1 bag: " + e.what());
+    return;
+  } catch (const std::exception& indexed) {
+    // A recording that did not end has no index (and may be cut short): read it in order.
+    try {
+      impl_->scan = std::make_unique<Ros1BagScan>(file_);
+    } catch (const std::exception& sequential) {
+      throw BagError(file_.string() + ": cannot read as a ROS 1 bag: " + indexed.what() + "; record by record: " +
+                     sequential.what());
+    }
+    unindexed_ = indexed.what();
+    truncated_at_ = impl_->scan->truncated_at();
   }
 }
 
 Ros1BagReader::~Ros1BagReader() = default;
 
 std::vector<Ros1BagReader::Topic> Ros1BagReader::topics() const {
+  if (impl_->scan) {
+    std::vector<Topic> out;
+    for (const auto& t : impl_->scan->topics()) out.push_back({t.name, t.datatype, t.messages});
+    return out;
+  }
   try {
     rosbag::View all(impl_->bag);
     std::vector<Topic> out;
@@ -44,6 +61,8 @@ std::vector<Ros1BagReader::Topic> Ros1BagReader::topics() const {
 }
 
 void Ros1BagReader::select(const std::vector<std::string>& topics) {
+  impl_->index = 0;
+  if (impl_->scan) return impl_->scan->select(topics);
   try {
     impl_->view = std::make_unique<rosbag::View>(impl_->bag, rosbag::TopicQuery(topics));
     impl_->started = false;
@@ -55,6 +74,7 @@ void Ros1BagReader::select(const std::vector<std::string>& topics) {
 
 bool Ros1BagReader::next(Message& out) {
   Impl& m = *impl_;
+  if (m.scan) return next_unindexed(out);
   if (!m.view) return false;
   try {
     if (!m.started) {
@@ -79,6 +99,22 @@ bool Ros1BagReader::next(Message& out) {
   } catch (const std::exception& e) {
     throw BagError(file_.string() + ": message " + std::to_string(m.index) + ": " + e.what());
   }
+}
+
+bool Ros1BagReader::next_unindexed(Message& out) {
+  Impl& m = *impl_;
+  Ros1BagScan::Message msg;
+  try {
+    if (!m.scan->next(msg)) return false;
+  } catch (const std::exception& e) {
+    throw BagError(file_.string() + ": message " + std::to_string(m.index) + ": " + e.what());
+  }
+  out.topic = &msg.connection->topic;
+  out.datatype = &msg.connection->datatype;
+  out.time = msg.time;
+  out.bytes = msg.bytes;
+  out.index = m.index++;
+  return true;
 }
 
 }  // namespace pnlidar::velodyne

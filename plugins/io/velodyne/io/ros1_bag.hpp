@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -46,9 +47,17 @@ class Ros1BagReader {
   bool next(Message& out);
 
   const std::filesystem::path& file() const { return file_; }
+  // A bag whose recording did not end has no index: it is read record by record, in the
+  // order it was recorded. Empty for an indexed bag; else why rosbag refused it.
+  const std::string& unindexed() const { return unindexed_; }
+  // Where such a bag is cut short (the first incomplete record); every message before it is read.
+  std::optional<std::uint64_t> truncated_at() const { return truncated_at_; }
 
  private:
+  bool next_unindexed(Message& out);
   std::filesystem::path file_;
+  std::string unindexed_;
+  std::optional<std::uint64_t> truncated_at_;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

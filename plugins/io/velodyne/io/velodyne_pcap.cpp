@@ -1,5 +1,8 @@
 #include "velodyne_pcap.hpp"
 
+#include <cstdio>
+#include <cstring>
+
 #include <pcap/pcap.h>
 
 #include "pnlidar/velodyne/frame_assembler.hpp"
@@ -40,11 +43,19 @@ bool VelodynePcapReader::next(Packet& out, std::string* skipped) {
   for (;;) {
     pcap_pkthdr* header = nullptr;
     const u_char* data = nullptr;
+    if (stats_.truncated_at) return false;
+    const long record_start = std::ftell(pcap_file(handle_->pcap));
     const int rc = pcap_next_ex(handle_->pcap, &header, &data);
     if (rc == PCAP_ERROR_BREAK) return false;  // end of file
-    if (rc != 1)
-      throw PcapError(file_.string() + ": record " + std::to_string(stats_.records) + ": " +
-                      pcap_geterr(handle_->pcap));
+    if (rc != 1) {
+      const char* error = pcap_geterr(handle_->pcap);
+      if (std::strstr(error, "truncated") && record_start >= 0) {
+        stats_.truncated_at = std::uint64_t(record_start);
+        stats_.truncation = "record " + std::to_string(stats_.records) + ": " + error;
+        return false;
+      }
+      throw PcapError(file_.string() + ": record " + std::to_string(stats_.records) + ": " + error);
+    }
     const std::uint64_t index = stats_.records++;
     std::span<const std::uint8_t> frame(data, header->caplen);
     std::string why;

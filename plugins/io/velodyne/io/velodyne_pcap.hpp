@@ -25,6 +25,10 @@ struct PcapStats {
   std::uint64_t data_packets = 0;   // valid Velodyne data packets returned
   std::uint64_t other_traffic = 0;  // not UDP/IPv4, or UDP to another port (8308 positions, ...)
   std::uint64_t bad_packets = 0;    // to the data port but not a data packet this decoder reads
+  // A file cut short (a capture that crashed, a copy that stopped): the byte offset where the
+  // incomplete record starts, and libpcap's words. Everything before it was read.
+  std::optional<std::uint64_t> truncated_at;
+  std::string truncation;
 };
 
 class VelodynePcapReader {
@@ -41,9 +45,11 @@ class VelodynePcapReader {
   VelodynePcapReader(const VelodynePcapReader&) = delete;
   VelodynePcapReader& operator=(const VelodynePcapReader&) = delete;
 
-  // The next valid data packet; false at the end of the file. A datagram to the data port
-  // that is not a valid packet is skipped, its reason left in `skipped` (when given) until
-  // the next call. Throws PcapError naming the file and record on a truncated or corrupt file.
+  // The next valid data packet; false at the end of the file, or at a record the file was cut
+  // short in (stats().truncated_at says where; tcpdump reads such files up to the cut too). A
+  // datagram to the data port that is not a valid packet is skipped, its reason left in
+  // `skipped` (when given) until the next call. Throws PcapError naming the file and record
+  // on a corrupt file.
   bool next(Packet& out, std::string* skipped = nullptr);
   // Back to the first record.
   void rewind();

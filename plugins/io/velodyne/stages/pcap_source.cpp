@@ -67,6 +67,17 @@ class PcapSource : public Stage {
                      reader_->file().string(), s.bad_packets);
   }
 
+  // "incomplete": the file was cut short, and what came before the cut was read.
+  nlohmann::json metrics() const override {
+    if (!reader_) return nullptr;
+    const auto& s = reader_->stats();
+    nlohmann::json j = {{"kind", "source"},         {"file", reader_->file().string()}, {"records", s.records},
+                        {"data_packets", s.data_packets}, {"bad_packets", s.bad_packets},    {"rotations", rotation_},
+                        {"incomplete", s.truncated_at.has_value()}};
+    if (s.truncated_at) j["truncated_at_byte"] = *s.truncated_at;
+    return j;
+  }
+
   void reset() override {
     reader_->rewind();
     assembler_->reset();
@@ -86,6 +97,9 @@ class PcapSource : public Stage {
       } else {
         assembler_->finish();
         ended_ = true;
+        if (const auto& cut = reader_->stats().truncated_at)
+          ctx.log().warn("{}: the file is cut short at byte {} ({}); the {} records before it are read",
+                         reader_->file().string(), *cut, reader_->stats().truncation, reader_->stats().records);
       }
       if (!skipped.empty() && reader_->stats().bad_packets <= kWarnings)
         ctx.log().warn("{}: {}: skipped", reader_->file().string(), skipped);

@@ -77,6 +77,12 @@ class RosbagSource : public Stage {
     } catch (const v::BagError& e) {
       throw ParamError("file", e.what());
     }
+    if (!bag_->unindexed().empty())
+      ctx.log().warn("{}: the bag has no index ({}), as a recording that did not end: read record by record{}", file_,
+                     bag_->unindexed(),
+                     bag_->truncated_at() ? fmt::format("; it is cut short at byte {}, and every message before "
+                                                        "the cut is read", *bag_->truncated_at())
+                                          : std::string());
     const auto topics = bag_->topics();
     auto find = [&](const std::string& name) -> const v::Ros1BagReader::Topic* {
       for (const auto& t : topics)
@@ -157,6 +163,15 @@ class RosbagSource : public Stage {
     ended_ = false;
     now_ = 0;
     cloud_messages_ = rotations_ = 0;
+  }
+
+  // "incomplete": the bag was cut short, and what came before the cut was read.
+  nlohmann::json metrics() const override {
+    if (!bag_) return nullptr;
+    nlohmann::json j = {{"kind", "source"}, {"file", file_}, {"topic", cloud_topic_}, {"scans", cloud_messages_ + rotations_},
+                        {"indexed", bag_->unindexed().empty()}, {"incomplete", bag_->truncated_at().has_value()}};
+    if (bag_->truncated_at()) j["truncated_at_byte"] = *bag_->truncated_at();
+    return j;
   }
 
   void close(StageContext& ctx) override {

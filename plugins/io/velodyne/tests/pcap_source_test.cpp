@@ -146,14 +146,26 @@ std::string error_of(const std::string& yaml) {
   return "(no error)";
 }
 
-TEST(PcapSource, TruncatedFileNamesFileAndRecord) {
+// A capture cut short (the recorder crashed) is read up to the cut, as tcpdump reads it: the
+// same scans as a capture that ended one packet earlier, and the cut named in the metrics.
+TEST(PcapSource, TruncatedFileIsReadUpToTheCut) {
   fs::path file = synthetic_capture("truncated.pcap", 80);
   fs::resize_file(file, fs::file_size(file) - 600);  // the last record loses half its bytes
-  std::string e = error_of(pcap_stage(file));
-  EXPECT_NE(e.find(file.string()), std::string::npos) << e;
-  EXPECT_NE(e.find("record 88"), std::string::npos) << e;  // 80 data + 8 position packets before it
-  EXPECT_NE(e.find("truncated"), std::string::npos) << e;
+  fs::path shorter = synthetic_capture("shorter.pcap", 79);
+  testing::StageHarness h(pcap_stage(file, ", min_range: 0.0"));
+  const auto clouds = h.run_to_end<PointCloud>("cloud");
+  const auto reference = run_all(pcap_stage(shorter, ", min_range: 0.0"));
+  ASSERT_EQ(clouds.size(), reference.size());
+  for (std::size_t i = 0; i < clouds.size(); ++i) EXPECT_EQ(clouds[i]->points.size(), reference[i]->points.size());
+  const nlohmann::json m = h.metrics()["stage"];
+  EXPECT_TRUE(m.at("incomplete").get<bool>()) << m.dump();
+  EXPECT_EQ(m.at("truncated_at_byte").get<std::uint64_t>(), fs::file_size(shorter)) << m.dump();
+  EXPECT_FALSE(run_all(pcap_stage(shorter)).empty());
+  testing::StageHarness whole(pcap_stage(shorter));
+  whole.run_to_end<PointCloud>("cloud");
+  EXPECT_FALSE(whole.metrics()["stage"].at("incomplete").get<bool>());
   fs::remove(file);
+  fs::remove(shorter);
 }
 
 TEST(PcapSource, RejectsFilesThatAreNotVelodyneCaptures) {

@@ -267,3 +267,80 @@ TEST(RosbagSource, ClearErrorsForBadBags) {
 
 }  // namespace
 }  // namespace pnlidar
+
+namespace pnlidar {
+namespace {
+
+// A bag of 20 PointCloud2 scans of 200 points each (scan k's points at x = k + 1 m), written
+// in chunks of about 8 kB, `compression` none or lz4.
+fs::path cloud_bag(const std::string& name, rosbag::compression::CompressionType compression) {
+  fs::path file = temp_bag(name);
+  rosbag::Bag bag(file.string(), rosbag::bagmode::Write);
+  bag.setCompression(compression);
+  bag.setChunkThreshold(8 * 1024);
+  for (int k = 0; k < 20; ++k) {
+    std::vector<std::uint8_t> data;
+    for (int i = 0; i < 200; ++i) {
+      const float xyz[3] = {float(k + 1), 0.01f * float(i), 0.0f};
+      const auto* b = reinterpret_cast<const std::uint8_t*>(xyz);
+      data.insert(data.end(), b, b + 12);
+    }
+    auto msg = vt::point_cloud2(1.0 + 0.1 * k, {{"x", 0, 7}, {"y", 4, 7}, {"z", 8, 7}}, 12, 200, data);
+    bag.write("/points", ros::Time(1.0 + 0.1 * k), RawRosMessage{"sensor_msgs/PointCloud2",
+                                                                 "1158d486dd51d683ce2f1be655c3c181", msg});
+  }
+  bag.close();
+  return file;
+}
+
+// Every scan read equals the one written at its place: the first `n` of the 20.
+void expect_first_scans(const std::vector<std::shared_ptr<const PointCloud>>& clouds) {
+  for (std::size_t k = 0; k < clouds.size(); ++k) {
+    ASSERT_EQ(clouds[k]->points.size(), 200u) << k;
+    EXPECT_FLOAT_EQ(clouds[k]->points[0].x, float(k + 1)) << k;
+  }
+}
+
+}  // namespace
+
+// A recording that did not end (killed, disk full) has no index and may stop inside a record:
+// it is read record by record, every complete scan before the cut.
+TEST(RosbagSource, UnindexedOrTruncatedBagsAreReadUpToTheCut) {
+  for (auto compression : {rosbag::compression::Uncompressed, rosbag::compression::LZ4}) {
+    SCOPED_TRACE(compression == rosbag::compression::LZ4 ? "lz4" : "uncompressed");
+    const fs::path file = cloud_bag("cut", compression);
+    const auto whole = run_all(bag_stage(file));
+    ASSERT_EQ(whole.size(), 20u);
+    const auto size = fs::file_size(file);
+    std::size_t previous = 20;
+    // From "only the index lost" to "half the bag lost".
+    for (double keep : {0.97, 0.75, 0.5}) {
+      fs::path cut = temp_bag("cut_copy");
+      fs::copy_file(file, cut, fs::copy_options::overwrite_existing);
+      fs::resize_file(cut, std::uintmax_t(double(size) * keep));
+      testing::StageHarness h(bag_stage(cut));
+      const auto clouds = h.run_to_end<PointCloud>("cloud");
+      const nlohmann::json m = h.metrics()["stage"];
+      EXPECT_FALSE(m.at("indexed").get<bool>()) << m.dump();
+      EXPECT_TRUE(m.at("incomplete").get<bool>()) << m.dump();
+      EXPECT_LE(m.at("truncated_at_byte").get<std::uint64_t>(), fs::file_size(cut));
+      expect_first_scans(clouds);
+      EXPECT_LE(clouds.size(), previous);  // less kept, fewer scans
+      EXPECT_GE(clouds.size(), std::size_t(keep * 20) - 4) << "complete scans before the cut were lost";
+      previous = clouds.size();
+      fs::remove(cut);
+    }
+    fs::remove(file);
+  }
+}
+
+TEST(RosbagSource, ABagCutInsideItsHeaderIsNotABag) {
+  const fs::path file = cloud_bag("header", rosbag::compression::Uncompressed);
+  fs::resize_file(file, 20);
+  const std::string e = error_of(bag_stage(file));
+  EXPECT_NE(e.find(file.string()), std::string::npos) << e;
+  EXPECT_NE(e.find("cannot read as a ROS 1 bag"), std::string::npos) << e;
+  fs::remove(file);
+}
+
+}  // namespace pnlidar
