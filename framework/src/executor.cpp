@@ -48,6 +48,8 @@ std::string stage_label(const StageRuntime& rt) { return fmt::format("stage '{}'
 
 }  // namespace
 
+constexpr std::size_t kSkipErrorsKept = 10;
+
 class ExecutorImpl {
  public:
   ExecutorImpl(ValidatedPipeline p, ExecutorOptions o)
@@ -92,6 +94,8 @@ class ExecutorImpl {
   std::vector<std::unique_ptr<StageTaskQueue>> queues;
   std::vector<std::unique_ptr<StageContext>> contexts;
   std::uint64_t frames = 0;
+  std::uint64_t frames_skipped = 0;      // execution.on_error: skip_frame
+  std::vector<std::string> skip_errors;  // the first kSkipErrorsKept of them
   std::uint64_t expected_frames = 0;
   std::vector<float> frame_ms;  // whole-frame latency, every stage included
   std::vector<std::uint16_t> frame_tasks;  // background tasks in flight during each frame
@@ -115,6 +119,7 @@ Executor::~Executor() {
 
 const ValidatedPipeline& Executor::pipeline() const { return impl_->pipeline; }
 std::uint64_t Executor::frames_done() const { return impl_->frames; }
+std::uint64_t Executor::frames_skipped() const { return impl_->frames_skipped; }
 nlohmann::json Executor::metrics() const { return impl_->metrics; }
 
 void Executor::open() {
@@ -151,6 +156,17 @@ void Executor::open() {
   }
   I.commit_resources();  // values published in open() are visible from the first frame
 }
+
+namespace {
+// on_error: skip_frame. The first errors are logged whole, then one in every 1,000, so a stage
+// that fails on every frame of a day-long run neither floods the log nor goes unseen.
+void skip_frame(ExecutorImpl& I, const StageContext& ctx, const std::string& error) {
+  const std::uint64_t n = ++I.frames_skipped;
+  if (I.skip_errors.size() < kSkipErrorsKept) I.skip_errors.push_back(error);
+  if (n <= kSkipErrorsKept || n % 1000 == 0)
+    ctx.log().warn("frame skipped (execution.on_error: skip_frame; {} so far): {}", n, error);
+}
+}  // namespace
 
 bool Executor::tick(const std::vector<std::pair<std::string, Packet>>& inputs) {
   auto& I = *impl_;
@@ -190,8 +206,13 @@ bool Executor::tick(const std::vector<std::pair<std::string, Packet>>& inputs) {
     rt.durations_ms.push_back(std::chrono::duration<float, std::milli>(Clock::now() - t0).count());
     rt.duration_frames.push_back(std::uint32_t(index));
     if (!o.ok) {
-      I.failed = true;
-      throw RuntimeError(fmt::format("{}: frame {}: {}", stage_label(rt), index, o.message));
+      const std::string error = fmt::format("{}: frame {}: {}", stage_label(rt), index, o.message);
+      if (I.pipeline.spec.on_error != PipelineSpec::OnError::SkipFrame) {
+        I.failed = true;
+        throw RuntimeError(error);
+      }
+      skip_frame(I, *I.contexts[i], error);
+      break;  // the rest of this frame is abandoned
     }
     if (rt.end_of_stream) {
       rt.durations_ms.pop_back();  // the call that found nothing is not a frame
@@ -358,6 +379,8 @@ RunReport Executor::run() {
   auto t0 = Clock::now();
   auto finish = [&] {
     report.frames = I.frames;
+    report.frames_skipped = I.frames_skipped;
+    report.skip_errors = I.skip_errors;
     report.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
     report.timings = timings();
     report.frame_timing = frame_timing();

@@ -60,7 +60,8 @@ nlohmann::json timings_json(const RunReport& report) {
   nlohmann::json stages = nlohmann::json::object();
   for (const auto& t : report.timings) stages[t.name] = timing_json(t);
   double fps = report.wall_s > 0 ? double(report.frames) / report.wall_s : 0.0;
-  return {{"frames", report.frames}, {"wall_s", report.wall_s}, {"frames_per_s", fps},
+  return {{"frames", report.frames}, {"frames_skipped", report.frames_skipped}, {"skip_errors", report.skip_errors},
+          {"wall_s", report.wall_s}, {"frames_per_s", fps},
           {"frame", timing_json(report.frame_timing)},
           {"frame_during_background_tasks", timing_json(report.frame_timing_busy)},
           {"frame_without_background_tasks", timing_json(report.frame_timing_idle)},

@@ -20,7 +20,7 @@ const std::vector<std::string> kTopKeys = {"schema", "name",   "description", "e
                                            "frames", "execution", "plugin_paths", "inputs", "stages"};
 constexpr int kMaxExtendsDepth = 8;
 const std::vector<std::string> kStageKeys = {"name", "type", "inputs", "outputs", "params", "resources"};
-const std::vector<std::string> kExecutionKeys = {"deterministic", "workers"};
+const std::vector<std::string> kExecutionKeys = {"deterministic", "workers", "on_error"};
 
 std::string kind_name(const ConfigNode& n) {
   switch (n.kind) {
@@ -231,7 +231,7 @@ PipelineSpec parse_pipeline_text_at(const std::string& text, const std::string& 
       else spec.frames = f;
     } else if (key == "execution") {
       if (!v.is_map()) {
-        d.add(v.where, "'execution' must be a mapping (deterministic, workers)");
+        d.add(v.where, "'execution' must be a mapping (deterministic, workers, on_error)");
         continue;
       }
       for (std::size_t j = 0; j < v.entries.size(); ++j) {
@@ -243,6 +243,10 @@ PipelineSpec parse_pipeline_text_at(const std::string& text, const std::string& 
           std::uint64_t w = 0;
           if (!parse_u64(ev, w) || w < 1 || w > 64) d.add(ev.where, "execution.workers must be in [1, 64]");
           else spec.workers = int(w);
+        } else if (ek == "on_error") {
+          if (ev.is_scalar() && ev.scalar == "fail") spec.on_error = PipelineSpec::OnError::Fail;
+          else if (ev.is_scalar() && ev.scalar == "skip_frame") spec.on_error = PipelineSpec::OnError::SkipFrame;
+          else d.add(ev.where, "execution.on_error must be fail or skip_frame");
         } else {
           unknown_key(d, v.key_where[j], ek, kExecutionKeys, "'execution'");
         }

@@ -9,6 +9,8 @@ description: >
   sinks.ros: /pnlidar/markers and /pnlidar/people. A robot that moves sets source.pose to tf (or
   odometry). Without a model the tracks are published, no people.
 seed: 2020
+# A robot goes on after a stage fails on one scan: that scan is skipped, counted and logged.
+execution: {deterministic: false, on_error: skip_frame}
 stages:
   - name: source
     type: sources.ros

@@ -9,6 +9,8 @@ description: >
   every 100 new positives and 100 new negatives. With ~output set, every model and sample is
   saved there, and a restarted node continues from them (~resume, on by default).
 seed: 2020
+# A robot goes on after a stage fails on one scan: that scan is skipped, counted and logged.
+execution: {deterministic: false, on_error: skip_frame}
 stages:
   - name: source
     type: sources.ros

@@ -174,6 +174,49 @@ TEST(Executor, AnExceptionInProcessBecomesAnErrorNamingStageAndFrameAndKeepsWhat
   EXPECT_EQ(r.metrics["sum"]["frames"], 3);
 }
 
+// execution.on_error: skip_frame (a robot): the failing frame is abandoned from the failing stage
+// on, counted and named, and the run goes on to the end.
+TEST(Executor, OnErrorSkipFrameAbandonsOnlyTheFailingFrame) {
+  TempDir tmp;
+  auto l = load(R"(
+  - name: src
+    type: fixture.counter
+    params: {count: 10}
+  - name: rec
+    type: fixture.record
+    inputs: {in: src.out}
+  - name: boom
+    type: fixture.fail
+    inputs: {in: src.out}
+    params: {when: process, at_frame: 3}
+  - name: sum
+    type: fixture.sum
+    inputs: {in: src.out}
+)",
+                {}, "execution: {on_error: skip_frame}\n");
+  ExecutorOptions o;
+  o.output_dir = tmp.path();
+  Executor ex(std::move(l->pipeline), o);
+  RunReport r = ex.run();
+  EXPECT_EQ(r.outcome, RunReport::Outcome::Completed) << r.error;
+  EXPECT_EQ(r.frames, 10u);
+  EXPECT_EQ(r.frames_skipped, 1u);
+  ASSERT_EQ(r.skip_errors.size(), 1u);
+  EXPECT_NE(r.skip_errors[0].find("stage 'boom' (fixture.fail): frame 3: deliberate failure in process"),
+            std::string::npos) << r.skip_errors[0];
+  EXPECT_EQ(r.metrics["sum"]["frames"], 9);  // after the failing stage, frame 3 did not run
+  EXPECT_EQ(timings_json(r)["frames_skipped"], 1);
+}
+
+TEST(Executor, OnErrorTakesFailOrSkipFrame) {
+  try {
+    load("  - name: src\n    type: fixture.counter\n", {}, "execution: {on_error: ignore}\n");
+    FAIL() << "on_error: ignore was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("execution.on_error must be fail or skip_frame"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Executor, AnExceptionInOpenIsAConfigurationErrorNamingTheStage) {
   auto l = load(R"(
   - name: boom

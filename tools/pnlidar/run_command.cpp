@@ -57,6 +57,9 @@ void print_summary(const ValidatedPipeline& vp, const RunReport& r, const std::f
   double fps = r.wall_s > 0 ? double(r.frames) / r.wall_s : 0.0;
   std::cout << fmt::format("\n{}: {} after {} frames in {:.2f} s ({:.1f} frames/s)\n",
                            vp.spec.name.empty() ? vp.spec.file.string() : vp.spec.name, how, r.frames, r.wall_s, fps);
+  if (r.frames_skipped > 0)
+    std::cout << fmt::format("{} frame{} skipped after a stage failed (execution.on_error: skip_frame); the first: {}\n",
+                             r.frames_skipped, r.frames_skipped == 1 ? "" : "s", r.skip_errors.front());
   if (r.frame_timing.calls > 0)
     std::cout << fmt::format("frame latency: median {:.3f} ms, p95 {:.3f} ms, max {:.3f} ms\n",
                              r.frame_timing.median_ms, r.frame_timing.p95_ms, r.frame_timing.max_ms);

@@ -43,6 +43,9 @@ using pnlidar::ros_node::NodeOptions;
 void print_report(const pnlidar::RunReport& r, const NodeOptions& o) {
   std::fprintf(stderr, "pnlidar_ros: %s after %llu frames in %.1f s\n", r.ok() ? "stopped" : "FAILED",
                static_cast<unsigned long long>(r.frames), r.wall_s);
+  if (r.frames_skipped > 0)
+    std::fprintf(stderr, "pnlidar_ros: %llu frames skipped after a stage failed; the first: %s\n",
+                 static_cast<unsigned long long>(r.frames_skipped), r.skip_errors.front().c_str());
   if (r.frame_timing.calls > 0)
     std::fprintf(stderr, "pnlidar_ros: frame time median %.2f ms, p95 %.2f ms\n", r.frame_timing.median_ms,
                  r.frame_timing.p95_ms);

@@ -47,6 +47,10 @@ struct RunReport {
   Outcome outcome = Outcome::Completed;
   std::string error;  // for the error outcomes, every line naming its stage
   std::uint64_t frames = 0;
+  // execution.on_error: skip_frame: the frames a stage failed on (counted in `frames` too),
+  // and the first few errors, each naming its stage and frame.
+  std::uint64_t frames_skipped = 0;
+  std::vector<std::string> skip_errors;
   double wall_s = 0;
   std::vector<StageTiming> timings;  // in schedule order
   StageTiming frame_timing;          // whole frames: what a robot waits for each scan
@@ -76,7 +80,8 @@ class PNLIDAR_API Executor {
   void open();
   // Runs one frame. `inputs` feeds graph input streams by name. Returns false when a source
   // reported end of stream (nothing downstream ran). Throws RuntimeError naming the stage
-  // and frame when a stage fails.
+  // and frame when a stage fails, unless the pipeline's execution.on_error is skip_frame:
+  // then the rest of the frame is abandoned, counted (frames_skipped()) and logged.
   bool tick(const std::vector<std::pair<std::string, Packet>>& inputs = {});
   // The end of the stream: every stage's Stage::finish() once, in schedule order, as one more
   // pass of the graph (what a stage emits reaches its consumers' finish()). No frame may
@@ -103,6 +108,7 @@ class PNLIDAR_API Executor {
   RunReport run();
 
   std::uint64_t frames_done() const;
+  std::uint64_t frames_skipped() const;
   std::vector<StageTiming> timings() const;
   StageTiming frame_timing() const;
   StageTiming frame_timing_busy() const;  // frames with a background task running

@@ -45,6 +45,11 @@ struct PipelineSpec {
   std::optional<std::uint64_t> frames;  // default frame limit for `run`
   bool deterministic = true;
   int workers = 1;                      // background task threads
+  // execution.on_error: what a stage that fails on one frame does to the run. Fail (the
+  // default, for experiments: the run stops with the error) or skip the frame (for a robot:
+  // the rest of that frame is abandoned, counted and logged, and the next frame runs).
+  enum class OnError { Fail, SkipFrame };
+  OnError on_error = OnError::Fail;
   std::vector<std::pair<std::filesystem::path, SourceLocation>> plugin_paths;
   std::vector<Wire> graph_inputs;       // streams fed from outside (tests, a ROS node)
   std::vector<std::string> overrides;   // the --set arguments applied, as given

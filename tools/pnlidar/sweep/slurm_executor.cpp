@@ -133,6 +133,9 @@ std::string run_slurm(const std::vector<CellJob>& jobs, const SlurmRun& run, con
     for (auto it = pending.begin(); it != pending.end();) {
       const std::size_t i = *it;
       if (const auto code = read_exit_code(jobs[i].dir)) {
+        // A task short enough to start and end between two polls was never seen running:
+        // its record still names its Slurm task.
+        if (started.insert(i).second) hooks.started(i, fmt::format("{}_{}", job, i));
         const bool more = hooks.finished(i, CellResult{*code, false, ""});
         it = pending.erase(it);
         if (!more && !cancelled) capture({"scancel", job}), cancelled = true;
