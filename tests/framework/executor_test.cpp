@@ -145,9 +145,8 @@ TEST(Executor, SkipsAStageWhoseInputDidNotArrive) {
   EXPECT_DOUBLE_EQ(r.metrics["sum"]["sum"].get<double>(), 5.0);
 }
 
-TEST(Executor, AnExceptionInProcessBecomesAnErrorNamingStageAndFrameAndKeepsWhatWasWritten) {
-  TempDir tmp;
-  auto l = load(R"(
+// A stage that fails on frame 3 of 10, between a recorder and an evaluator.
+const char* kFailsAtFrame3 = R"(
   - name: src
     type: fixture.counter
     params: {count: 10}
@@ -161,7 +160,11 @@ TEST(Executor, AnExceptionInProcessBecomesAnErrorNamingStageAndFrameAndKeepsWhat
   - name: sum
     type: fixture.sum
     inputs: {in: src.out}
-)");
+)";
+
+TEST(Executor, AnExceptionInProcessBecomesAnErrorNamingStageAndFrameAndKeepsWhatWasWritten) {
+  TempDir tmp;
+  auto l = load(kFailsAtFrame3);
   ExecutorOptions o;
   o.output_dir = tmp.path();
   Executor ex(std::move(l->pipeline), o);
@@ -178,22 +181,7 @@ TEST(Executor, AnExceptionInProcessBecomesAnErrorNamingStageAndFrameAndKeepsWhat
 // on, counted and named, and the run goes on to the end.
 TEST(Executor, OnErrorSkipFrameAbandonsOnlyTheFailingFrame) {
   TempDir tmp;
-  auto l = load(R"(
-  - name: src
-    type: fixture.counter
-    params: {count: 10}
-  - name: rec
-    type: fixture.record
-    inputs: {in: src.out}
-  - name: boom
-    type: fixture.fail
-    inputs: {in: src.out}
-    params: {when: process, at_frame: 3}
-  - name: sum
-    type: fixture.sum
-    inputs: {in: src.out}
-)",
-                {}, "execution: {on_error: skip_frame}\n");
+  auto l = load(kFailsAtFrame3, {}, "execution: {on_error: skip_frame}\n");
   ExecutorOptions o;
   o.output_dir = tmp.path();
   Executor ex(std::move(l->pipeline), o);
