@@ -33,6 +33,7 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS headers)
 
+include(PnlidarSanitize)
 include(PnlidarPlugin)
 include(PnlidarMachineLearning)
 include(PnlidarRos)

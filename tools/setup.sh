@@ -33,6 +33,7 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 if [ ! -f "$build/build.ninja" ]; then
-  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release
+  # shellcheck disable=SC2086  # PNLIDAR_CMAKE_ARGS: more -D options, split on spaces
+  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release ${PNLIDAR_CMAKE_ARGS:-}
 fi
 cmake --build "$build" --parallel "$(nproc)"

@@ -3,5 +3,17 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${PNLIDAR_BUILD_DIR:-$root/build}"
+# --sanitize [address,undefined | thread]: the same suite on a build with sanitizers, in its
+# own folder (build-sanitize, build-sanitize-thread).
+if [ "${1:-}" = "--sanitize" ]; then
+  sanitizers="${2:-address,undefined}"
+  build="$root/build-sanitize"
+  [ "$sanitizers" = "thread" ] && build="$root/build-sanitize-thread"
+  PNLIDAR_BUILD_DIR="$build" PNLIDAR_CMAKE_ARGS="-DPNLIDAR_SANITIZE=$sanitizers -DCMAKE_BUILD_TYPE=RelWithDebInfo" \
+    "$root/tools/setup.sh"
+  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+  export TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1"
+  exec ctest --test-dir "$build" --output-on-failure --parallel "$(nproc)" --timeout 1800
+fi
 "$root/tools/setup.sh"
 ctest --test-dir "$build" --output-on-failure --parallel "$(nproc)" --timeout 600

@@ -49,16 +49,20 @@ class DepthClusterStage : public Stage {
     clusterer_ = std::make_unique<seg::DepthClusterer>(params);
   }
 
+  void close(StageContext& ctx) override { impossible_.close(ctx); }
+
   void process(FrameContext& f) override {
     auto cloud = range_image_stage::ringed_cloud(f, "clustering.depth", "build its range image");
     if (cloud->points.empty()) return range_image_stage::emit(f, cloud, nullptr);
     clusterer_->segment(std::span<const Point>(cloud->points), seg::resolve_columns(columns_, cloud->header.sensor));
+    impossible_.after(f, clusterer_->image());
     range_image_stage::emit(f, cloud, &clusterer_->clusters());
   }
 
 
  private:
   int columns_ = 0;
+  range_image_stage::ImpossibleRings impossible_;
   std::unique_ptr<seg::DepthClusterer> clusterer_;
 };
 

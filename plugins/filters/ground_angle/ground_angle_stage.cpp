@@ -47,6 +47,10 @@ class GroundAngleStage : public Stage {
     remover_ = std::make_unique<seg::AngleGroundRemover>(params);
   }
 
+  void close(StageContext& ctx) override {
+    if (impossible_ > 0) ctx.log().warn("{} points with impossible rings were left out in all", impossible_);
+  }
+
   void process(FrameContext& f) override {
     const PointCloud& in = f.in<PointCloud>("cloud");
     if (!in.has_ring && !in.points.empty())
@@ -59,6 +63,14 @@ class GroundAngleStage : public Stage {
     out.has_time = in.has_time;
     if (in.points.empty()) return;
     remover_->classify(std::span<const Point>(in.points), seg::resolve_columns(columns_, in.header.sensor));
+    if (const std::size_t bad = remover_->image().impossible_rings(); bad > 0) {
+      // Left out of the range image, so never called ground: they pass on, counted.
+      if (impossible_ == 0)
+        f.stage().log().warn("frame {}: {} point{} with a ring this scan cannot have (up to {}) left out of the range "
+                             "image (a corrupt ring value; logged once, the total at the end)",
+                             f.index(), bad, bad == 1 ? "" : "s", remover_->image().largest_impossible_ring());
+      impossible_ += bad;
+    }
     const std::vector<std::uint8_t>& ground = remover_->ground();
     const std::size_t kept = in.points.size() - remover_->ground_count();
     out.points.reserve(kept);
@@ -72,6 +84,7 @@ class GroundAngleStage : public Stage {
 
  private:
   int columns_ = 0;
+  std::uint64_t impossible_ = 0;
   std::unique_ptr<seg::AngleGroundRemover> remover_;
 };
 

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cluster_assembly.h"
+#include "range_image.h"
 #include "pnlidar/stage.h"
 #include "pnlidar/types/clusters.h"
 #include "pnlidar/types/point_cloud.h"
@@ -25,6 +26,24 @@ inline std::shared_ptr<const PointCloud> ringed_cloud(FrameContext& f, const std
                              "provides rings, or another clusterer");
   return cloud;
 }
+
+// Points whose ring cannot be the scan's (RangeImage::impossible_rings): left out of the
+// image, counted, warned about once, and the total said at close.
+struct ImpossibleRings {
+  std::uint64_t points = 0;
+  void after(FrameContext& f, const seg::RangeImage& image) {
+    if (image.impossible_rings() == 0) return;
+    if (points == 0)
+      f.stage().log().warn("frame {}: {} point{} with a ring this scan cannot have (up to {}) left out (a corrupt ring "
+                           "value; logged once, the total at the end)",
+                           f.index(), image.impossible_rings(), image.impossible_rings() == 1 ? "" : "s",
+                           image.largest_impossible_ring());
+    points += image.impossible_rings();
+  }
+  void close(StageContext& ctx) const {
+    if (points > 0) ctx.log().warn("{} points with impossible rings were left out in all", points);
+  }
+};
 
 // Emits `found` on port "clusters": cloud = the input itself, header = the cloud's header.
 inline void emit(FrameContext& f, const std::shared_ptr<const PointCloud>& cloud, const seg::ClusterAssembler* found) {

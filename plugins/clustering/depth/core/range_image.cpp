@@ -1,6 +1,7 @@
 #include "range_image.h"
 
 #include <algorithm>
+#include <limits>
 #include <cctype>
 
 namespace pnlidar::seg {
@@ -26,6 +27,38 @@ int resolve_columns(int configured, std::string_view sensor, int fallback) {
   if (configured > 0) return configured;
   const int known = columns_for_sensor(sensor);
   return known > 0 ? known : fallback;
+}
+
+// The rows of the image: one past the largest ring a point may have; points beyond it are
+// left out (their coordinates made NaN, so the projection skips them).
+int RangeImage::plausible_rows(std::size_t n) {
+  ring_counts_.assign(std::size_t(kMaxRows), 0);
+  for (std::int32_t r : rings_)
+    if (r >= 0 && r < kMaxRows) ++ring_counts_[std::size_t(r)];
+  const std::uint32_t populated_at = std::uint32_t(std::max<std::size_t>(2, n / 2000));
+  int populated = 0, present = 0;
+  for (int r = 0; r < kMaxRows; ++r) {
+    if (ring_counts_[std::size_t(r)] >= populated_at) populated = r + 1;
+    if (ring_counts_[std::size_t(r)] > 0) present = r + 1;
+  }
+  if (populated == 0) populated = present;  // a handful of points: every ring counts
+  const int limit = std::min(kMaxRows, std::max(2 * populated, populated + 16));
+  drop_impossible(limit);
+  int rows = 0;
+  for (std::int32_t r : rings_) rows = std::max(rows, r + 1);
+  return rows;  // 0 for an empty scan; a dropped point's ring became 0
+}
+
+void RangeImage::drop_impossible(int limit) {
+  impossible_ = 0;
+  largest_impossible_ = -1;
+  for (std::size_t i = 0; i < rings_.size(); ++i) {
+    if (rings_[i] >= 0 && rings_[i] < limit) continue;
+    ++impossible_;
+    largest_impossible_ = std::max(largest_impossible_, rings_[i]);
+    rings_[i] = 0;
+    xs_[i] = std::numeric_limits<float>::quiet_NaN();
+  }
 }
 
 void RangeImage::begin(int rows, int columns, std::size_t n) {

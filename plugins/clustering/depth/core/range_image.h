@@ -74,8 +74,9 @@ class RangeImage {
 
   // Projects `points` (any type with float x, y, z and an integer ring): rows are
   // max(ring) + 1, columns as given (>= 2). Each occupied pixel's representative is its
-  // nearest point. Points at the origin or not finite are left out (pixel -1). Throws
-  // RangeImageError beyond kMaxRows rings, kMaxColumns columns or kMaxPixels pixels.
+  // nearest point. Points at the origin or not finite are left out (pixel -1), and so are
+  // points whose ring is impossible for the scan (impossible_rings()). Throws
+  // RangeImageError beyond kMaxColumns columns or kMaxPixels pixels.
   template <class P>
   void build(std::span<const P> points, int columns);
 
@@ -102,6 +103,12 @@ class RangeImage {
   float range_at(std::size_t pixel) const { return xyz_[pixel].range; }
   // Points that fell into an occupied pixel (each pixel keeps its nearest point).
   std::size_t collisions() const { return collisions_; }
+  // Points left out of the last build because their ring cannot be the scan's (a bit flip in
+  // a file: ring 2058 in a VLP-16 scan): at or beyond kMaxRows, or beyond both twice the
+  // scan's populated rings and 16 more than them. A ring is populated when it holds at least
+  // max(2, n / 2000) of the n points. The largest such ring, for messages.
+  std::size_t impossible_rings() const { return impossible_; }
+  int largest_impossible_ring() const { return largest_impossible_; }
 
   int column_of(float x, float y) const {
     int c = int((3.14159265f - fast_atan2(y, x)) * col_scale_);
@@ -122,6 +129,11 @@ class RangeImage {
   std::vector<PixelPoint> xyz_;  // per pixel, valid where rep_ >= 0
   std::vector<float> xs_, ys_, zs_;  // the input, gathered
   std::vector<std::int32_t> rings_;
+  std::vector<std::uint32_t> ring_counts_;
+  std::size_t impossible_ = 0;
+  int largest_impossible_ = -1;
+  int plausible_rows(std::size_t n);
+  void drop_impossible(int rows);
 };
 
 template <class P>
@@ -134,19 +146,14 @@ void RangeImage::build(std::span<const P> points, int columns) {
   ys_.resize(points.size());
   zs_.resize(points.size());
   rings_.resize(points.size());
-  int max_ring = -1;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const P& p = points[i];
     xs_[i] = p.x;
     ys_[i] = p.y;
     zs_[i] = p.z;
-    const int ring = int(p.ring);
-    rings_[i] = ring;
-    max_ring = ring > max_ring ? ring : max_ring;
+    rings_[i] = int(p.ring);
   }
-  if (max_ring >= kMaxRows)
-    throw RangeImageError("range image: a point has ring " + std::to_string(max_ring) +
-                          "; at most " + std::to_string(kMaxRows) + " rings are supported");
+  const int max_ring = plausible_rows(points.size()) - 1;
   if (std::size_t(max_ring + 1) * std::size_t(columns) > kMaxPixels)
     throw RangeImageError("range image: " + std::to_string(max_ring + 1) + " rings x " + std::to_string(columns) +
                           " columns is more than " + std::to_string(kMaxPixels) + " pixels");

@@ -114,10 +114,12 @@ TEST(RangeImage, SkipsPointsAtTheOriginOrNotFiniteAndIsReusable) {
   EXPECT_EQ(image.pixels(), 0u);
 }
 
-TEST(RangeImage, RefusesRingsAndColumnsItCannotHold) {
+TEST(RangeImage, RefusesColumnsItCannotHoldAndLeavesOutRingsBeyondIt) {
   RangeImage image;
   std::vector<P> pts = {{1, 0, 0, std::uint16_t(RangeImage::kMaxRows)}};
-  EXPECT_THROW(image.build(std::span<const P>(pts), 100), RangeImageError);
+  EXPECT_NO_THROW(image.build(std::span<const P>(pts), 100));
+  EXPECT_EQ(image.impossible_rings(), 1u);
+  EXPECT_EQ(image.pixel_of(0), -1);
   pts[0].ring = 0;
   EXPECT_THROW(image.build(std::span<const P>(pts), 1), RangeImageError);
   EXPECT_THROW(image.build(std::span<const P>(pts), RangeImage::kMaxColumns + 1), RangeImageError);
@@ -125,6 +127,27 @@ TEST(RangeImage, RefusesRingsAndColumnsItCannotHold) {
   pts[0].ring = 1000;  // a bogus ring on a 20000-column image: 20 M pixels
   EXPECT_THROW(image.build(std::span<const P>(pts), 20000), RangeImageError);
   EXPECT_NO_THROW(image.build(std::span<const P>(pts), 1800));
+}
+
+// One bit flipped in a file gives a VLP-16 point ring 2058: that point is left out and counted,
+// the scan is imaged as the 16 rings it has. A ring just past them (a sensor with more rings
+// than most points show) is kept.
+TEST(RangeImage, LeavesOutAPointWhoseRingCannotBeTheScans) {
+  std::vector<P> pts;
+  for (int ring = 0; ring < 16; ++ring)
+    for (int c = 0; c < 100; ++c) pts.push_back(at_column(c, 100, 5.0f, std::uint16_t(ring)));
+  pts.push_back(at_column(3, 100, 4.0f, 2058));
+  pts.push_back(at_column(4, 100, 4.0f, 20));
+  RangeImage image;
+  image.build(std::span<const P>(pts), 100);
+  EXPECT_EQ(image.impossible_rings(), 1u);
+  EXPECT_EQ(image.largest_impossible_ring(), 2058);
+  EXPECT_EQ(image.rows(), 21);
+  EXPECT_EQ(image.pixel_of(pts.size() - 2), -1);
+  EXPECT_GE(image.pixel_of(pts.size() - 1), 0);
+  image.build(std::span<const P>(pts.data(), pts.size() - 2), 100);  // a clean scan: nothing left out
+  EXPECT_EQ(image.impossible_rings(), 0u);
+  EXPECT_EQ(image.rows(), 16);
 }
 
 TEST(UnionFind, JoinsSetsAndKeepsTheSmallestRoot) {

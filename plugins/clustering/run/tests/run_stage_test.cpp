@@ -52,6 +52,25 @@ TEST(RunStage, ClustersIntoAListOverTheSameCloudWithItsHeader) {
   EXPECT_NEAR(out->boxes[0].max[2], 0.28, 1e-6);
 }
 
+// A bit flipped in a file gave one point ring 2058 (issue 16): the frame is clustered without
+// it, as if it were not there, and the run goes on.
+TEST(RunStage, APointWithAnImpossibleRingIsLeftOutNotTheFrame) {
+  testing::StageHarness h("type: clustering.run");
+  auto cloud = std::make_shared<PointCloud>();
+  cloud->header.sensor = "vlp16";
+  add_arc(*cloud, 100, 20, 1800, 8.0, 0.0, 3);
+  add_arc(*cloud, 100, 20, 1800, 8.0, 0.28, 4);
+  add_arc(*cloud, 300, 10, 1800, 8.0, 0.0, 3);
+  cloud->points[5].ring = 2058;
+  h.push("cloud", cloud);
+  ASSERT_EQ(error_of(h), "");
+  auto out = h.output<ClusterList>("clusters");
+  ASSERT_TRUE(out);
+  ASSERT_EQ(out->size(), 2u);
+  EXPECT_EQ(out->points_of(0).size(), 39u);  // the object, without the corrupt point
+  for (std::uint32_t i : out->points_of(0)) EXPECT_NE(i, 5u);
+}
+
 TEST(RunStage, DefaultsAreThePapersAndThresholdsAreParameters) {
   auto cloud = std::make_shared<PointCloud>();
   add_arc(*cloud, 100, 10, 1800, 8.0, 0.0, 0);
