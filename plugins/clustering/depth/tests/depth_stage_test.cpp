@@ -99,12 +99,17 @@ TEST(DepthStage, ACloudWithoutRingsIsAClearError) {
   EXPECT_NE(error.find("has_ring"), std::string::npos) << error;
 }
 
-TEST(DepthStage, ARingTooLargeIsAnErrorNotACrash) {
+// A ring no scan has (a corrupt file) costs that point, not the frame (issue 16).
+TEST(DepthStage, ARingTooLargeIsLeftOutNotAnError) {
   testing::StageHarness h("type: clustering.depth");
   auto cloud = arc(10, 1800, 5.0);
   cloud->points[3].ring = 60000;
   h.push("cloud", cloud);
-  EXPECT_NE(error_of(h).find("ring 60000"), std::string::npos);
+  EXPECT_EQ(error_of(h), "");
+  auto out = h.output<ClusterList>("clusters");
+  ASSERT_TRUE(out);
+  for (std::size_t k = 0; k < out->size(); ++k)
+    for (std::uint32_t i : out->points_of(k)) EXPECT_NE(i, 3u);
 }
 
 TEST(DepthStage, ParameterErrorsAreCaughtBeforeRunning) {
