@@ -54,7 +54,7 @@ function(pnlidar_add_plugin name)
   endif()
   target_compile_definitions(${target} PRIVATE PNLIDAR_PLUGIN_MODULE
                              PNLIDAR_PLUGIN_NAME="${name}")
-  target_link_options(${target} PRIVATE "LINKER:-z,defs")
+  target_link_options(${target} PRIVATE ${PNLIDAR_LINK_NO_UNDEFINED})
   set_target_properties(${target} PROPERTIES
     PREFIX ""
     SUFFIX ".so"
@@ -70,6 +70,8 @@ function(pnlidar_add_plugin name)
     set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${ARG_OUTPUT_DIRECTORY}")
   elseif(DEFINED PNLIDAR_PLUGIN_OUTPUT_DIR)
     set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${PNLIDAR_PLUGIN_OUTPUT_DIR}")
+    # The built-in plugins, for what must run after all of them are built (the pipeline fuzzer).
+    set_property(GLOBAL APPEND PROPERTY PNLIDAR_BUILTIN_PLUGIN_TARGETS ${target})
   endif()
 
   if(ARG_NO_INSTALL)

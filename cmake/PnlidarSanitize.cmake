@@ -20,3 +20,11 @@ if(PNLIDAR_SANITIZE)
   add_link_options(${_flags})
   message(STATUS "pnlidar: sanitizers ${PNLIDAR_SANITIZE}")
 endif()
+
+# Shared libraries are linked with -z defs (a missing dependency fails at link time, not at
+# dlopen), except under clang's sanitizers: clang puts the sanitizer runtime into the
+# executable only, so a library's references to it resolve when it is loaded.
+set(PNLIDAR_LINK_NO_UNDEFINED "LINKER:-z,defs")
+if(PNLIDAR_SANITIZE AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  set(PNLIDAR_LINK_NO_UNDEFINED "")
+endif()

@@ -41,7 +41,7 @@ set_target_properties(pnlidar_framework PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON
   EXPORT_NAME framework)
-target_link_options(pnlidar_framework PRIVATE "LINKER:-z,defs")
+target_link_options(pnlidar_framework PRIVATE ${PNLIDAR_LINK_NO_UNDEFINED})
 
 # (The include directory reaches the export through INSTALL_INTERFACE above.)
 install(TARGETS pnlidar_framework EXPORT pnlidarTargets

@@ -51,6 +51,12 @@ add_test(NAME cli.learning_resume
                  "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/learning_resume")
 set_tests_properties(cli.learning_resume PROPERTIES TIMEOUT 120)
 
+# A full disk, a read-only output folder: located errors, no crash, and a run that resumes.
+add_test(NAME cli.disk_faults
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/disk_faults_test.sh" "$<TARGET_FILE:pnlidar>"
+                 "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/disk_faults")
+set_tests_properties(cli.disk_faults PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77)
+
 # The segmentation report tool on real (short) runs.
 add_test(NAME tools.segmentation_report
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/tools/segmentation_report_test.sh" "$<TARGET_FILE:pnlidar>"

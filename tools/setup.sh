@@ -2,6 +2,9 @@
 # Sets up a Debian 12 machine for pnlidar and builds it: installs the missing apt
 # packages, configures with CMake + Ninja and builds everything into ./build (or
 # $PNLIDAR_BUILD_DIR). Safe to run again: it only does what is not done yet.
+# For other builds of the tree (tools/test.sh --sanitize, tools/fuzz.sh): PNLIDAR_CMAKE_ARGS
+# adds -D options at the first configure, PNLIDAR_EXTRA_PACKAGES more apt packages and
+# PNLIDAR_BUILD_TARGETS builds only those targets.
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -20,6 +23,8 @@ packages=(
   libnav-msgs-dev libtf2-ros-dev librosbag-dev python3-rosbag python3-rostopic
 )
 
+# shellcheck disable=SC2206  # a space-separated list
+packages+=(${PNLIDAR_EXTRA_PACKAGES:-})
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -36,4 +41,5 @@ if [ ! -f "$build/build.ninja" ]; then
   # shellcheck disable=SC2086  # PNLIDAR_CMAKE_ARGS: more -D options, split on spaces
   cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release ${PNLIDAR_CMAKE_ARGS:-}
 fi
-cmake --build "$build" --parallel "$(nproc)"
+# shellcheck disable=SC2086  # PNLIDAR_BUILD_TARGETS: target names, split on spaces
+cmake --build "$build" --parallel "$(nproc)" ${PNLIDAR_BUILD_TARGETS:+--target $PNLIDAR_BUILD_TARGETS}

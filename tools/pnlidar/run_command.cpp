@@ -1,4 +1,7 @@
 #include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
@@ -31,6 +34,22 @@ void flatten_numbers(const nlohmann::json& j, std::vector<std::string>& out) {
     if (f.value().is_number_float()) out.push_back(fmt::format("{}={:.4g}", f.key(), f.value().get<double>()));
     else if (f.value().is_number()) out.push_back(fmt::format("{}={}", f.key(), f.value().dump()));
   }
+}
+
+// Why nothing could be written into `dir` (created when missing), or "" when it can be. A
+// read-only file system or a folder without write permission is found before the run starts
+// rather than at its first save.
+std::string output_folder_problem(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) return fmt::format("{}: cannot create the output folder: {}", dir.string(), ec.message());
+  const std::filesystem::path probe = dir / fmt::format(".pnlidar-write-check.{}", ::getpid());
+  if (std::FILE* f = std::fopen(probe.c_str(), "w")) {
+    std::fclose(f);
+    std::filesystem::remove(probe, ec);
+    return "";
+  }
+  return fmt::format("{}: cannot write into the output folder: {}", dir.string(), std::strerror(errno));
 }
 
 void print_metrics(const nlohmann::json& metrics) {
@@ -113,11 +132,8 @@ int run_pipeline(const CommonOptions& common, const RunOptions& options) {
     }
   }
   if (!options.output.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(options.output, ec);
-    if (ec) {
-      std::fprintf(stderr, "%s: cannot create the output folder: %s\n", options.output.string().c_str(),
-                   ec.message().c_str());
+    if (const std::string problem = output_folder_problem(options.output); !problem.empty()) {
+      std::fprintf(stderr, "%s\n%s: nothing ran\n", problem.c_str(), options.pipeline.string().c_str());
       return kExitConfig;
     }
   }
@@ -145,6 +161,8 @@ int run_pipeline(const CommonOptions& common, const RunOptions& options) {
     try {
       write_run_outputs(report, options.output);
     } catch (const std::exception& e) {
+      // A disk that filled up usually failed a stage first: its error is the cause, say it first.
+      if (report.outcome == RunReport::Outcome::RuntimeError) std::fprintf(stderr, "%s\n", report.error.c_str());
       std::fprintf(stderr, "pnlidar: %s\n", e.what());
       return kExitRuntime;
     }

@@ -22,15 +22,34 @@ struct ConfigNode {
   std::vector<SourceLocation> key_where;                  // Map: where each key is written
   SourceLocation where;
 
+  // Declared here, defined after the struct: clang with libstdc++ instantiates
+  // std::pair<std::string, ConfigNode> while checking the implicit ones, before ConfigNode
+  // is complete.
+  ConfigNode();
+  ConfigNode(const ConfigNode&);
+  ConfigNode(ConfigNode&&) noexcept;
+  ConfigNode& operator=(const ConfigNode&);
+  ConfigNode& operator=(ConfigNode&&) noexcept;
+  ~ConfigNode();
+
   bool is_map() const { return kind == Kind::Map; }
   bool is_scalar() const { return kind == Kind::Scalar; }
   bool is_sequence() const { return kind == Kind::Sequence; }
-  const ConfigNode* find(const std::string& key) const {
-    for (auto& [k, v] : entries)
-      if (k == key) return &v;
-    return nullptr;
-  }
+  const ConfigNode* find(const std::string& key) const;
 };
+
+inline ConfigNode::ConfigNode() = default;
+inline ConfigNode::ConfigNode(const ConfigNode&) = default;
+inline ConfigNode::ConfigNode(ConfigNode&&) noexcept = default;
+inline ConfigNode& ConfigNode::operator=(const ConfigNode&) = default;
+inline ConfigNode& ConfigNode::operator=(ConfigNode&&) noexcept = default;
+inline ConfigNode::~ConfigNode() = default;
+
+inline const ConfigNode* ConfigNode::find(const std::string& key) const {
+  for (auto& [k, v] : entries)
+    if (k == key) return &v;
+  return nullptr;
+}
 
 // Reads YAML text into a ConfigNode tree; syntax errors go to `diags` as file_label:line:col.
 // With `substitute_env`, ${VAR} and ${VAR:-default} in scalars are replaced from the

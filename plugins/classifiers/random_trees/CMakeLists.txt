@@ -1,5 +1,5 @@
 # classifiers.random_trees: OpenCV's random forest on the shared classifier stage.
-add_library(pnlidar_random_trees_core STATIC core/random_forest.cpp)
+add_library(pnlidar_random_trees_core STATIC core/random_forest.cpp core/forest_checks.cpp)
 add_library(pnlidar::random_trees_core ALIAS pnlidar_random_trees_core)
 target_include_directories(pnlidar_random_trees_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(pnlidar_random_trees_core PUBLIC pnlidar::opencv_ml pnlidar::opencv_core)
@@ -12,6 +12,8 @@ if(PNLIDAR_BUILD_TESTS)
   add_executable(random_trees_core_test tests/random_forest_test.cpp)
   target_link_libraries(random_trees_core_test PRIVATE pnlidar_random_trees_core pnlidar::classifier_testing
                         GTest::gtest_main)
+  target_compile_definitions(random_trees_core_test PRIVATE
+                             PNLIDAR_FUZZ_REGRESSIONS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/regressions")
   gtest_discover_tests(random_trees_core_test DISCOVERY_TIMEOUT 60)
 
   pnlidar_add_plugin_test(random_trees_stage_test PLUGIN classifiers_random_trees

@@ -1,5 +1,8 @@
 #include "sample_recorder.h"
 
+#include <cerrno>
+#include <cstring>
+
 #include <fmt/format.h>
 
 #include <stdexcept>
@@ -17,7 +20,7 @@ nlohmann::json read_rounds(const std::filesystem::path& file) {
   nlohmann::json rounds;
   try {
     rounds = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // a parse_error, or out_of_range: a number too large
     throw std::runtime_error(fmt::format("{}: not a rounds file ({})", file.string(), e.what()));
   }
   if (!rounds.is_array()) throw std::runtime_error(file.string() + ": not a rounds file (a JSON array)");
@@ -45,9 +48,9 @@ void SampleRecorder::name_files(const std::filesystem::path& dir, const std::str
 
 void SampleRecorder::open_streams(std::ios::openmode mode) {
   samples_.open(samples_path_, std::ios::binary | mode);
-  if (!samples_) throw std::runtime_error(fmt::format("cannot write the sample file {}", samples_path_.string()));
+  if (!samples_) throw std::runtime_error(fmt::format("cannot write the sample file {}: {}", samples_path_.string(), std::strerror(errno)));
   origins_.open(origins_path_, std::ios::binary | mode);
-  if (!origins_) throw std::runtime_error(fmt::format("cannot write the origins file {}", origins_path_.string()));
+  if (!origins_) throw std::runtime_error(fmt::format("cannot write the origins file {}: {}", origins_path_.string(), std::strerror(errno)));
 }
 
 void SampleRecorder::start(const std::filesystem::path& dir, const std::string& stage) {
@@ -91,12 +94,12 @@ void SampleRecorder::append(std::string_view rows, std::string_view origins) {
   if (!rows.empty()) {
     samples_.write(rows.data(), std::streamsize(rows.size()));
     samples_.flush();
-    if (!samples_) throw std::runtime_error(fmt::format("writing the sample file {} failed", samples_path_.string()));
+    if (!samples_) throw std::runtime_error(fmt::format("writing the sample file {} failed: {}", samples_path_.string(), std::strerror(errno)));
   }
   if (!origins.empty()) {
     origins_.write(origins.data(), std::streamsize(origins.size()));
     origins_.flush();
-    if (!origins_) throw std::runtime_error(fmt::format("writing the origins file {} failed", origins_path_.string()));
+    if (!origins_) throw std::runtime_error(fmt::format("writing the origins file {} failed: {}", origins_path_.string(), std::strerror(errno)));
   }
 }
 

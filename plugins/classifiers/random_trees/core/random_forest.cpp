@@ -1,5 +1,7 @@
 #include "random_forest.h"
 
+#include "forest_checks.h"
+
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
@@ -65,6 +67,7 @@ void RandomForest::settle(std::size_t dimension) {
                                 " features, not " + std::to_string(dimension));
   dimension_ = dimension;
   trees_ = int(forest_->getRoots().size());
+  check_forest_structure(*forest_, dimension);
   // Row 0 of getVotes' output holds the class labels.
   std::vector<float> zero(dimension, 0.0f);
   cv::Mat votes;
@@ -137,6 +140,7 @@ void RandomForest::flatten() {
 }
 
 RandomForest RandomForest::from_text(const std::string& text, std::size_t dimension) {
+  check_forest_header(text, dimension);
   RandomForest f;
   try {
     f.forest_ = cv::Algorithm::loadFromString<cv::ml::RTrees>(text);

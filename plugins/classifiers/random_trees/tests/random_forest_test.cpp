@@ -1,6 +1,10 @@
 // The random forest core: training, votes, its text form.
 
+#include <fstream>
+#include <iterator>
+
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "core/random_forest.h"
 #include "synthetic_samples.h"
@@ -108,6 +112,21 @@ TEST(RandomForest, RefusesBadInput) {
   EXPECT_THROW(RandomForest::from_text(f.to_text(), 4), std::invalid_argument);
   EXPECT_THROW(RandomForest::from_text("%YAML:1.0\nnot: a forest\n", 3), std::invalid_argument);
   EXPECT_THROW(RandomForest::from_text("{{{", 3), std::invalid_argument);
+}
+
+// Found by fuzzing: OpenCV reads this forest (a node's depth edited) into trees whose child
+// indices are -1, which flatten() followed before anything checked them.
+TEST(RandomForest, RefusesAForestWhoseTreesLinkOutsideTheirNodes) {
+  std::ifstream in(PNLIDAR_FUZZ_REGRESSIONS_DIR "/model_json/forest_node_index_out_of_range.json");
+  ASSERT_TRUE(in) << "missing fuzz regression input";
+  const auto model = nlohmann::json::parse(std::string(std::istreambuf_iterator<char>(in), {}));
+  const auto& payload = model.at("random_trees");
+  try {
+    (void)RandomForest::from_text(payload.at("opencv_yaml").get<std::string>(), model.at("dimension").get<std::size_t>());
+    FAIL() << "the forest was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("random trees: a tree links to node -1"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

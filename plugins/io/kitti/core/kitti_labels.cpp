@@ -37,9 +37,11 @@ std::vector<KittiObject> parse_kitti_labels(std::string_view text, const std::st
     KittiObject o;
     o.type = w[0];
     o.truncated = v[0];
+    // Checked before the conversion: a float beyond int's range has no int value (UB).
+    const bool occluded_ok = v[1] == std::floor(v[1]) && (o.type == "DontCare" ? std::fabs(v[1]) <= 1000.0f
+                                                                             : v[1] >= 0.0f && v[1] <= 3.0f);
+    if (!occluded_ok) io::fail_at(file, line_no, "occluded must be 0, 1, 2 or 3, not '" + w[2] + "'");
     o.occluded = int(v[1]);
-    if (float(o.occluded) != v[1] || (o.type != "DontCare" && (o.occluded < 0 || o.occluded > 3)))
-      io::fail_at(file, line_no, "occluded must be 0, 1, 2 or 3, not '" + w[2] + "'");
     o.alpha = v[2];
     o.bbox = {v[3], v[4], v[5], v[6]};
     o.h = v[7], o.w = v[8], o.l = v[9];

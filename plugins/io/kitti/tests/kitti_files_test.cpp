@@ -88,6 +88,9 @@ TEST(KittiLabels, RejectsBadValues) {
               HasSubstr("l.txt:1: occluded must be 0, 1, 2 or 3, not '5'"));
   EXPECT_THAT(error_of([] { parse_kitti_labels("Car 0.00 0 1.85 387.63 181.54 423.81 203.12 0 1.87 3.69 1 2.39 58.49 1.57", "l.txt"); }),
               HasSubstr("l.txt:1: h, w and l must be positive for a Car"));
+  // Found by fuzzing: a value beyond int's range was converted before it was checked (UB).
+  EXPECT_THAT(error_of([] { parse_kitti_labels("Car 0.00 7777777777777777777777770 1.85 387.63 181.54 423.81 203.12 1.67 1.87 3.69 1 2.39 58.49 1.57", "l.txt"); }),
+              HasSubstr("l.txt:1: occluded must be 0, 1, 2 or 3, not '7777777777777777777777770'"));
 }
 
 TEST(KittiClasses, MapKittiTypesToOurClassesAndBack) {

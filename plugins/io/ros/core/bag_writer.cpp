@@ -39,13 +39,27 @@ geometry_msgs::TransformStamped transform(const StampedPose& p, const std::strin
 }  // namespace
 
 struct BagWriter::Impl {
-  rosbag::Bag bag;
+  std::string file;
+  // On the heap so that a bag that cannot be closed can be let go (see close()).
+  std::unique_ptr<rosbag::Bag> bag = std::make_unique<rosbag::Bag>();
   sensor_msgs::PointCloud2 message;
+
+  // librosbag's messages ("Error writing to file: ...") do not say which file.
+  template <typename Write>
+  void guarded(Write&& write) {
+    if (!bag) throw std::runtime_error(file + ": the bag could not be finished; nothing more is written to it");
+    try {
+      write();
+    } catch (const std::exception& e) {
+      throw std::runtime_error(file + ": " + e.what());
+    }
+  }
 };
 
 BagWriter::BagWriter(const std::string& file) : impl_(std::make_unique<Impl>()) {
+  impl_->file = file;
   try {
-    impl_->bag.open(file, rosbag::bagmode::Write);
+    impl_->bag->open(file, rosbag::bagmode::Write);
   } catch (const std::exception& e) {
     throw std::runtime_error(file + ": cannot write a bag: " + e.what());
   }
@@ -63,13 +77,13 @@ void BagWriter::write_points(const std::string& topic, const CloudPoint* points,
                              const std::string& frame_id, std::uint32_t seq) {
   fill_points_message(points, n, stamp, frame_id, impl_->message);
   impl_->message.header.seq = seq;
-  impl_->bag.write(topic, impl_->message.header.stamp, impl_->message);
+  impl_->guarded([&] { impl_->bag->write(topic, impl_->message.header.stamp, impl_->message); });
 }
 
 void BagWriter::write_tf(const StampedPose& pose, const std::string& parent, const std::string& child) {
   tf2_msgs::TFMessage tf;
   tf.transforms.push_back(transform(pose, parent, child));
-  impl_->bag.write("/tf", tf.transforms[0].header.stamp, tf);
+  impl_->guarded([&] { impl_->bag->write("/tf", tf.transforms[0].header.stamp, tf); });
 }
 
 void BagWriter::write_odometry(const std::string& topic, const StampedPose& pose, const std::string& parent,
@@ -82,11 +96,21 @@ void BagWriter::write_odometry(const std::string& topic, const StampedPose& pose
   o.pose.pose.position.y = pose.y;
   o.pose.pose.position.z = pose.z;
   o.pose.pose.orientation = t.transform.rotation;
-  impl_->bag.write(topic, t.header.stamp, o);
+  impl_->guarded([&] { impl_->bag->write(topic, t.header.stamp, o); });
 }
 
 void BagWriter::close() {
-  if (impl_->bag.isOpen()) impl_->bag.close();
+  if (!impl_->bag || !impl_->bag->isOpen()) return;
+  try {
+    impl_->bag->close();
+  } catch (const std::exception& e) {
+    // A bag whose index could not be written (a full disk) stays open, and rosbag::Bag's
+    // destructor would throw closing it again, which ends the process. It is let go, never
+    // destroyed: its file stays open until the process exits.
+    (void)impl_->bag.release();
+    throw std::runtime_error(impl_->file + ": cannot finish the bag (its index is not written; "
+                             "sources.rosbag reads it without one): " + e.what());
+  }
 }
 
 }  // namespace pnlidar::roslive

@@ -21,20 +21,30 @@ struct Ros1BagReader::Impl {
 };
 
 Ros1BagReader::Ros1BagReader(std::filesystem::path file) : file_(std::move(file)), impl_(std::make_unique<Impl>()) {
+  // librosbag_storage trusts the lengths and fields of a bag's records: a corrupt bag makes it
+  // read past its buffers or ask for gigabytes (found by fuzzing). Our own reader surveys every
+  // record first, checking each, and librosbag reads only a bag found well formed and whole.
+  std::unique_ptr<Ros1BagScan> scan;
   try {
-    impl_->bag.open(file_.string(), rosbag::bagmode::Read);
-    return;
-  } catch (const std::exception& indexed) {
-    // A recording that did not end has no index (and may be cut short): read it in order.
-    try {
-      impl_->scan = std::make_unique<Ros1BagScan>(file_);
-    } catch (const std::exception& sequential) {
-      throw BagError(file_.string() + ": cannot read as a ROS 1 bag: " + indexed.what() + "; record by record: " +
-                     sequential.what());
-    }
-    unindexed_ = indexed.what();
-    truncated_at_ = impl_->scan->truncated_at();
+    scan = std::make_unique<Ros1BagScan>(file_);
+  } catch (const std::exception& e) {
+    throw BagError(file_.string() + ": cannot read as a ROS 1 bag: " + e.what());
   }
+  if (scan->index_is_sound()) {
+    try {
+      impl_->bag.open(file_.string(), rosbag::bagmode::Read);
+      return;
+    } catch (const std::exception& indexed) {
+      unindexed_ = indexed.what();
+    }
+  } else if (scan->truncated_at()) {
+    unindexed_ = "the recording did not end: the file stops inside a record";
+  } else {
+    unindexed_ = "its index is missing, or does not match its records";
+  }
+  // A recording that did not end has no index (and may be cut short): read it in order.
+  impl_->scan = std::move(scan);
+  truncated_at_ = impl_->scan->truncated_at();
 }
 
 Ros1BagReader::~Ros1BagReader() = default;

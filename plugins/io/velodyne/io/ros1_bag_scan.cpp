@@ -13,7 +13,11 @@ namespace {
 
 constexpr char kMagic[] = "#ROSBAG V2.0\n";
 constexpr std::size_t kMagicSize = sizeof(kMagic) - 1;
-constexpr std::uint8_t kMessageData = 0x02, kChunk = 0x05, kConnection = 0x07;
+constexpr std::uint8_t kMessageData = 0x02, kBagHeader = 0x03, kIndexData = 0x04, kChunk = 0x05, kChunkInfo = 0x06,
+                        kConnection = 0x07;
+// rosbag record cuts chunks at 768 KiB; a chunk that claims more than this is corrupt, and
+// allocating what it claims would be the damage.
+constexpr std::uint32_t kMaxChunkBytes = 1u << 30;
 
 std::uint32_t u32(const std::uint8_t* p) {
   std::uint32_t v;
@@ -40,7 +44,22 @@ struct Fields {
     if (v.size() != 4) throw std::runtime_error("a record header's '" + k + "' is not 4 bytes");
     return u32(reinterpret_cast<const std::uint8_t*>(v.data()));
   }
+  std::uint64_t u64_of(const std::string& k) const {
+    const std::string& v = at(k);
+    if (v.size() != 8) throw std::runtime_error("a record header's '" + k + "' is not 8 bytes");
+    std::uint64_t x;
+    std::memcpy(&x, v.data(), 8);
+    return x;
+  }
 };
+
+// Whether an index record agrees with its own size: the counts of index and chunk-info
+// records against their data (librosbag_storage reads as many entries as the count says).
+bool index_record_consistent(const Fields& f, std::uint8_t op, std::uint64_t data_size) {
+  if (op == kIndexData) return f.u32_of("ver") == 1 && std::uint64_t(f.u32_of("count")) * 12 == data_size;
+  if (op == kChunkInfo) return f.u32_of("ver") == 1 && std::uint64_t(f.u32_of("count")) * 8 == data_size;
+  return true;
+}
 
 Fields parse_fields(std::span<const std::uint8_t> h) {
   Fields f;
@@ -99,53 +118,100 @@ Ros1BagScan::Ros1BagScan(std::filesystem::path file) : file_(std::move(file)) {
                                            : std::string("it holds no connection"));
 }
 
-// Walks the top-level records one by one, never holding more than one chunk.
+// A record of the file itself (not inside a chunk): its header and where its data is.
+struct Ros1BagScan::TopRecord {
+  std::uint64_t pos = 0;
+  Fields fields;
+  std::uint64_t data_at = 0, data_size = 0;  // data_size: what the file holds of it
+  bool cut = false;
+};
+
+// Walks the top-level records one by one, never holding more than one chunk. Whether the
+// index can be trusted is decided here too: librosbag_storage follows its positions unchecked.
 void Ros1BagScan::survey() {
   std::uint64_t pos = kMagicSize;
-  std::vector<std::uint8_t> head(8);
   while (pos < file_size_) {
-    in_.seekg(std::streamoff(pos));
-    std::uint32_t hlen = 0, dlen = 0;
-    if (file_size_ - pos < 4 || !in_.read(reinterpret_cast<char*>(&hlen), 4) || file_size_ - pos - 4 < hlen + 4ull) {
+    const std::optional<TopRecord> r = read_top_record(pos);
+    if (!r) {
       truncated_at_ = pos;
-      return;
+      break;
     }
-    head.resize(hlen);
-    in_.read(reinterpret_cast<char*>(head.data()), hlen);
-    in_.read(reinterpret_cast<char*>(&dlen), 4);
-    const Fields f = parse_fields(head);
-    const std::uint64_t data_at = pos + 4 + hlen + 4, available = file_size_ - data_at;
-    const bool cut = available < dlen;
-    const std::uint8_t op = f.op();
-    if (op == kChunk) {
-      Chunk c{data_at, cut ? available : dlen, f.at("compression"), f.u32_of("size")};
-      if (cut && c.compression != "none") {  // a compressed chunk cannot be read in part
-        truncated_at_ = pos;
-        return;
-      }
-      chunks_.push_back(c);
-      if (!load_chunk(chunks_.size() - 1)) return;  // cut inside: load_chunk said where
-      survey_records(records_);
-      if (truncated_at_) return;
-    } else if (op == kConnection && !cut) {
-      raw_.resize(dlen);
-      in_.read(reinterpret_cast<char*>(raw_.data()), dlen);
-      Record r{f, raw_, 0};
-      connections_.emplace(f.u32_of("conn"), connection_of(r));
-    }
-    if (cut) {
-      if (op != kChunk) truncated_at_ = pos;
-      return;
-    }
-    pos = data_at + dlen;
+    record_starts_.insert(pos);
+    if (!survey_record(*r)) break;
+    pos = r->data_at + r->data_size;
   }
+  index_sound_ = index_sound_ && !truncated_at_ && index_pos_ != 0 && record_starts_.count(index_pos_) > 0;
+}
+
+// The header of the record at `pos`; nullopt when the file ends before its data length.
+std::optional<Ros1BagScan::TopRecord> Ros1BagScan::read_top_record(std::uint64_t pos) {
+  in_.clear();
+  in_.seekg(std::streamoff(pos));
+  std::uint32_t hlen = 0, dlen = 0;
+  if (file_size_ - pos < 4 || !in_.read(reinterpret_cast<char*>(&hlen), 4) || file_size_ - pos - 4 < hlen + 4ull)
+    return std::nullopt;
+  head_.resize(hlen);
+  in_.read(reinterpret_cast<char*>(head_.data()), hlen);
+  in_.read(reinterpret_cast<char*>(&dlen), 4);
+  TopRecord r{pos, parse_fields(head_), pos + 4 + hlen + 4, dlen, false};
+  const std::uint64_t available = file_size_ - r.data_at;
+  r.cut = available < dlen;
+  if (r.cut) r.data_size = available;
+  return r;
+}
+
+// One top-level record; false when the survey ends at it (the file is cut short there).
+bool Ros1BagScan::survey_record(const TopRecord& r) {
+  const std::uint8_t op = r.fields.op();
+  if (!r.cut && !index_record_consistent(r.fields, op, r.data_size)) index_sound_ = false;
+  if (op == kBagHeader) {
+    index_pos_ = r.fields.u64_of("index_pos");
+  } else if (op == kChunk) {
+    Chunk c{r.data_at, r.data_size, r.fields.at("compression"), r.fields.u32_of("size")};
+    if (c.size > kMaxChunkBytes)
+      throw std::runtime_error("a chunk at byte " + std::to_string(r.pos) + " claims " + std::to_string(c.size) +
+                               " bytes uncompressed");
+    if (r.cut && c.compression != "none") {  // a compressed chunk cannot be read in part
+      truncated_at_ = r.pos;
+      return false;
+    }
+    chunks_.push_back(c);
+    chunk_starts_.insert(r.pos);
+    load_chunk(chunks_.size() - 1);
+    survey_records(records_);
+    if (truncated_at_) return false;
+  } else if (op == kConnection && !r.cut) {
+    read_data(r);
+    connections_.emplace(r.fields.u32_of("conn"), connection_of(Record{r.fields, raw_, 0}));
+  } else if (op == kIndexData && !r.cut) {
+    // Each entry (time, offset) must point at a record of the chunk just read.
+    read_data(r);
+    for (std::size_t k = 0; k + 12 <= raw_.size(); k += 12)
+      if (!chunk_record_starts_.count(u32(raw_.data() + k + 8))) index_sound_ = false;
+  } else if (op == kChunkInfo && !r.cut) {
+    if (!chunk_starts_.count(r.fields.u64_of("chunk_pos"))) index_sound_ = false;
+  }
+  if (r.cut) {
+    if (op != kChunk) truncated_at_ = r.pos;
+    return false;
+  }
+  return true;
+}
+
+void Ros1BagScan::read_data(const TopRecord& r) {
+  raw_.resize(r.data_size);
+  in_.seekg(std::streamoff(r.data_at));
+  if (!in_.read(reinterpret_cast<char*>(raw_.data()), std::streamsize(r.data_size)))
+    throw std::runtime_error("cannot read the record at byte " + std::to_string(r.pos));
 }
 
 // The records of one (decompressed) chunk: connections are learned, messages counted. A
 // record cut short (an uncompressed chunk of a file cut short) ends the survey there.
 void Ros1BagScan::survey_records(std::span<const std::uint8_t> records) {
   std::size_t pos = 0;
+  chunk_record_starts_.clear();
   while (pos < records.size()) {
+    chunk_record_starts_.insert(pos);
     auto r = record_at(records, pos);
     if (!r) {
       truncated_at_ = chunks_.back().data_offset + pos;
@@ -193,7 +259,8 @@ bool Ros1BagScan::load_chunk(std::size_t k) {
 
 std::vector<Ros1BagScan::Topic> Ros1BagScan::topics() const {
   std::vector<Topic> out;
-  for (const auto& [id, c] : connections_) {
+  for (const auto& entry : connections_) {
+    const auto& c = entry.second;  // not a structured binding: clang 15 cannot capture those
     if (std::any_of(out.begin(), out.end(), [&](const Topic& t) { return t.name == c.topic; })) continue;
     auto n = counts_.find(c.topic);
     out.push_back({c.topic, c.datatype, n == counts_.end() ? 0 : n->second});

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <map>
 #include <optional>
+#include <set>
 #include <span>
 #include <string>
 #include <vector>
@@ -45,6 +46,10 @@ class Ros1BagScan {
   // The byte offset of the first record that is cut short; nullopt for a file that is
   // whole (but unindexed).
   std::optional<std::uint64_t> truncated_at() const { return truncated_at_; }
+  // The file is whole and its index agrees with its records: the bag header's index position,
+  // every chunk-info position and every index entry point at records that are there. Only
+  // then may librosbag_storage read it.
+  bool index_is_sound() const { return index_sound_; }
 
  private:
   struct Chunk {
@@ -52,7 +57,11 @@ class Ros1BagScan {
     std::string compression;
     std::uint32_t size = 0;                        // uncompressed
   };
+  struct TopRecord;
   void survey();
+  std::optional<TopRecord> read_top_record(std::uint64_t pos);
+  bool survey_record(const TopRecord& r);
+  void read_data(const TopRecord& r);
   void survey_records(std::span<const std::uint8_t> records);
   bool load_chunk(std::size_t k);
 
@@ -63,6 +72,11 @@ class Ros1BagScan {
   std::map<std::string, std::uint64_t> counts_;
   std::vector<Chunk> chunks_;
   std::optional<std::uint64_t> truncated_at_;
+  // What the index may be trusted for (see index_is_sound()).
+  std::uint64_t index_pos_ = 0;
+  bool index_sound_ = true;
+  std::set<std::uint64_t> record_starts_, chunk_starts_, chunk_record_starts_;
+  std::vector<std::uint8_t> head_;
   // Reading.
   std::vector<std::string> selected_;
   std::size_t chunk_ = 0;

@@ -86,6 +86,9 @@ TEST(SampleFiles, RefusesABadSidecar) {
     return std::string();
   };
   EXPECT_NE(error("{\"signature\": \"x\", ").find("s.libsvm.json: not a JSON sidecar"), std::string::npos);
+  // Found by fuzzing: a number too large for a double is JSON's out_of_range, not a parse error.
+  EXPECT_NE(error("{\"signature\": \"x\", \"dimension\": 1e399}").find("s.libsvm.json: not a JSON sidecar"),
+            std::string::npos);
   EXPECT_EQ(error("{\"dimension\": 3}"),
             "s.libsvm.json: the sidecar needs a non-empty string \"signature\" (the feature set of the rows)");
   EXPECT_EQ(error("{\"signature\": \"x\"}"), "s.libsvm.json: the sidecar needs a positive integer \"dimension\"");

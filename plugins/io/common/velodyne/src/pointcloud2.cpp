@@ -97,7 +97,16 @@ CloudConversion convert_point_cloud2(const PointCloud2& c, double min_range_m, d
       v.z = float(pz);
       v.intensity = intensity.present ? float(intensity.read(p)) : 0.0f;
       v.time = time.present ? float(time.read(p) * time_scale) : 0.0f;
-      v.ring = ring.present ? std::uint16_t(ring.read(p)) : 0;
+      if (ring.present) {
+        // A ring that is no ring number (negative, NaN, beyond 16 bits: a corrupt message)
+        // makes the point as unusable as a NaN coordinate, and has no uint16 value.
+        const double r = ring.read(p);
+        if (!(r >= 0.0 && r <= 65535.0)) {
+          ++result.skipped_invalid;
+          continue;
+        }
+        v.ring = std::uint16_t(r);
+      }
       out.push_back(v);
     }
   }

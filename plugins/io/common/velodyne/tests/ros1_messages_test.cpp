@@ -67,6 +67,25 @@ TEST(PointCloud2, BigEndianAndMissingOptionalFields) {
   EXPECT_FLOAT_EQ(out[0].y, 4.0f);
 }
 
+// Found by fuzzing: a float ring beyond uint16 (or negative, or NaN) has no uint16 value (UB).
+TEST(PointCloud2, APointWhoseRingIsNoRingNumberIsSkippedAndCounted) {
+  const std::vector<CloudField> fields = {{"x", 0, 7}, {"y", 4, 7}, {"z", 8, 7}, {"ring", 12, 7}};
+  const float rings[] = {3.0f, -1.07e8f, 70000.0f, std::numeric_limits<float>::quiet_NaN()};
+  std::vector<std::uint8_t> data(16 * 4);
+  for (std::uint32_t i = 0; i < 4; ++i) {
+    put(data, i * 16 + 0, 5.0f);
+    put(data, i * 16 + 4, 1.0f);
+    put(data, i * 16 + 8, 0.0f);
+    put(data, i * 16 + 12, rings[i]);
+  }
+  std::vector<VelodynePoint> out;
+  const CloudConversion r = convert_point_cloud2(parse_point_cloud2(velodyne::testing::point_cloud2(1, fields, 16, 4, data)),
+                                                 0, 100, out);
+  EXPECT_EQ(r.skipped_invalid, 3u);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].ring, 3);
+}
+
 TEST(PointCloud2, ReportsBrokenMessages) {
   const std::vector<CloudField> fields = {{"x", 0, 7}, {"y", 4, 7}, {"z", 8, 7}};
   std::vector<std::uint8_t> data(24);

@@ -36,7 +36,7 @@ Sidecar parse_sidecar(std::string_view text, const std::string& where) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // a parse_error, or out_of_range: a number too large
     throw std::runtime_error(where + ": not a JSON sidecar (" + e.what() + ")");
   }
   if (!j.is_object() || !j.contains("signature") || !j["signature"].is_string() ||

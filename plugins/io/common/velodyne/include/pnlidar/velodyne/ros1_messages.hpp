@@ -69,7 +69,7 @@ std::vector<StampedPose> parse_tf_message(std::span<const std::uint8_t> bytes);
 
 struct CloudConversion {
   bool has_intensity = false, has_ring = false, has_time = false;
-  std::size_t skipped_invalid = 0;  // NaN or infinite coordinates
+  std::size_t skipped_invalid = 0;  // NaN or infinite coordinates, or a ring that is no ring number
   std::size_t skipped_range = 0;
 };
 
