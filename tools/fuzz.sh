@@ -50,24 +50,26 @@ run_target() {
   mkdir -p "$found"
   limit="-max_total_time=$seconds"
   [ -n "$runs" ] && limit="-runs=$runs"
-  local args=("$limit" -timeout=20 -rss_limit_mb=4096 -print_final_stats=1 "-artifact_prefix=$found/" "$found"
+  local args=("$limit" -timeout=20 -report_slow_units=10 -rss_limit_mb=4096 -print_final_stats=1 "-artifact_prefix=$found/" "$found"
               "$fuzz_src/corpus/$t")
   [ -f "$fuzz_src/dict/$t.dict" ] && args=("-dict=$fuzz_src/dict/$t.dict" "${args[@]}")
   [ -d "$fuzz_src/regressions/$t" ] && args+=("$fuzz_src/regressions/$t")
   local rc=0
   "$build/bin/fuzz_$t" "${args[@]}" > "$build/fuzz-logs/$t.log" 2>&1 || rc=$?
-  local execs cov crashes
+  local execs cov crashes slow
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$build/fuzz-logs/$t.log" | tail -1)
   cov=$(grep -o 'cov: [0-9]*' "$build/fuzz-logs/$t.log" | tail -1 | cut -d' ' -f2)
   crashes=$(find "$found" -maxdepth 1 \( -name 'crash-*' -o -name 'leak-*' -o -name 'timeout-*' -o -name 'oom-*' \) | wc -l)
-  printf '%s\t%s\t%s\t%s\t%s\n' "$t" "${execs:-?}" "${cov:-?}" "$crashes" "$rc"
+  # An input slower than 10 s is not a crash, but a scan that stalls a robot that long is a defect.
+  slow=$(find "$found" -maxdepth 1 -name 'slow-unit-*' | wc -l)
+  printf '%s\t%s\t%s\t%s\t%s\t%s\n' "$t" "${execs:-?}" "${cov:-?}" "$crashes" "$slow" "$rc"
 }
 export -f run_target
 export build fuzz_src seconds runs
 
-printf 'target\tinputs\tcoverage\tcrashes\texit\n' | tee "$build/fuzz-summary.tsv"
+printf 'target\tinputs\tcoverage\tcrashes\tslow\texit\n' | tee "$build/fuzz-summary.tsv"
 printf '%s\n' "${targets[@]}" | xargs -P "$jobs" -I{} bash -c 'run_target {}' | tee -a "$build/fuzz-summary.tsv"
-if awk -F'\t' 'NR > 1 && ($4 != 0 || $5 != 0) { bad = 1 } END { exit !bad }' "$build/fuzz-summary.tsv"; then
+if awk -F'\t' 'NR > 1 && ($4 != 0 || $5 != 0 || $6 != 0) { bad = 1 } END { exit !bad }' "$build/fuzz-summary.tsv"; then
   echo "fuzz.sh: findings above; see $build/fuzz-logs/ and $build/tests/fuzz/found/" >&2
   exit 1
 fi

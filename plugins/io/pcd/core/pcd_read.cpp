@@ -84,6 +84,30 @@ void set_relative_times(const std::vector<double>& seconds, std::vector<ScanPoin
   for (std::size_t i = 0; i < points.size(); ++i) points[i].time = float(seconds[i] - t0);
 }
 
+// A binary_compressed body starts with its compressed and uncompressed sizes. PCL allocates
+// what the second one claims before it checks anything (a corrupt file asked for 3.9 GB, found
+// by fuzzing), so both are checked first: the uncompressed size is what the header's points
+// take, the compressed one what the file holds.
+void check_compressed_sizes(std::istream& in, const PcdHeader& header, const std::string& name) {
+  std::uint64_t point_bytes = 0;
+  for (const PcdField& f : header.fields) point_bytes += std::uint64_t(f.size) * std::uint64_t(f.count);
+  const std::streampos body = in.tellg();
+  in.seekg(0, std::ios::end);
+  const std::uint64_t left = std::uint64_t(in.tellg() - body);
+  in.seekg(body);
+  std::uint32_t sizes[2] = {0, 0};
+  if (left < 8 || !in.read(reinterpret_cast<char*>(sizes), 8))
+    throw std::runtime_error(name + ": the binary_compressed body is cut short before its sizes");
+  if (sizes[0] > left - 8)
+    throw std::runtime_error(name + ": the binary_compressed body claims " + std::to_string(sizes[0]) +
+                             " compressed bytes; the file holds " + std::to_string(left - 8));
+  const bool representable = point_bytes == 0 || header.points <= std::uint64_t(UINT32_MAX) / point_bytes;
+  if (!representable || std::uint64_t(sizes[1]) != header.points * point_bytes)
+    throw std::runtime_error(name + ": the binary_compressed body claims " + std::to_string(sizes[1]) +
+                             " bytes uncompressed; the header's " + std::to_string(header.points) + " points of " +
+                             std::to_string(point_bytes) + " bytes take " + std::to_string(header.points * point_bytes));
+}
+
 }  // namespace
 
 Scan read_pcd(const std::filesystem::path& file) {
@@ -91,6 +115,7 @@ Scan read_pcd(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw std::runtime_error(name + ": cannot open the file");
   const PcdHeader header = parse_pcd_header(in, name);
+  if (header.data == "binary_compressed") check_compressed_sizes(in, header, name);
   in.close();
 
   pcl::PCLPointCloud2 cloud;

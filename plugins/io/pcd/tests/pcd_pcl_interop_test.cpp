@@ -1,6 +1,10 @@
 // Our files against PCL itself: what sinks.pcd writes must load as pcl::PointXYZI in any
 // PCL tool, and what PCL writes (binary_compressed included) must load through read_pcd.
 
+#include <fstream>
+#include <iterator>
+
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/point_types.h>
@@ -59,6 +63,32 @@ TEST(PcdPclInterop, ReadsWhatPclWritesInEveryEncoding) {
       EXPECT_FLOAT_EQ(s.points[i].y, cloud[i].y);
       EXPECT_FLOAT_EQ(s.points[i].intensity, cloud[i].intensity);
     }
+  }
+}
+
+// Found by fuzzing: PCL allocates the uncompressed size a binary_compressed body claims
+// (here 3.9 GB) before it checks it. read_pcd checks it against the header first.
+TEST(PcdPclInterop, RefusesACompressedBodyThatClaimsMoreThanItsPoints) {
+  pcl::PointCloud<pcl::PointXYZI> cloud;
+  for (int i = 0; i < 10; ++i) cloud.push_back(pcl::PointXYZI{float(i), 1.0f, 0.5f, 7.0f});
+  ScratchDir dir;
+  const auto file = dir / "compressed.pcd";
+  ASSERT_EQ(pcl::PCDWriter().writeBinaryCompressed(file.string(), cloud), 0);
+  std::string bytes;
+  {
+    std::ifstream in(file, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const std::size_t body = bytes.find("DATA binary_compressed\n") + std::string("DATA binary_compressed\n").size();
+  const std::uint32_t claimed = 3905699752u;
+  bytes.replace(body + 4, 4, reinterpret_cast<const char*>(&claimed), 4);
+  const auto corrupt = dir.write("corrupt.pcd", bytes);
+  try {
+    (void)read_pcd(corrupt);
+    FAIL() << "the file was read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr(corrupt.string() + ": the binary_compressed body claims 3905699752 bytes "
+                                               "uncompressed; the header's 10 points of 16 bytes take 160"));
   }
 }
 

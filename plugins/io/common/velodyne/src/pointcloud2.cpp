@@ -77,6 +77,8 @@ CloudConversion convert_point_cloud2(const PointCloud2& c, double min_range_m, d
   // Ouster's "t" is unsigned nanoseconds; velodyne_pointcloud's "time" is float seconds.
   const double time_scale = time.present && time.datatype == 6 ? 1e-9 : 1.0;
   const double min2 = min_range_m * min_range_m, max2 = max_range_m * max_range_m;
+  // A cloud of no points, whatever its row count says (2^32 empty rows took 11 s, found by fuzzing).
+  if (c.width == 0 || c.height == 0) return result;
   out.reserve(out.size() + std::size_t(c.width) * c.height);
   for (std::uint32_t row = 0; row < c.height; ++row) {
     const std::uint8_t* p = c.data.data() + std::size_t(row) * c.row_step;
