@@ -1,6 +1,8 @@
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <vector>
 
 #include <unistd.h>
@@ -332,6 +334,35 @@ TEST(RosbagSource, UnindexedOrTruncatedBagsAreReadUpToTheCut) {
     }
     fs::remove(file);
   }
+}
+
+// librosbag_storage follows a bag's index unchecked (fuzzing found it reading past its
+// buffers): a bag whose index position points inside a record is read record by record.
+TEST(RosbagSource, ABagWhoseIndexDoesNotMatchItsRecordsIsReadRecordByRecord) {
+  const fs::path file = cloud_bag("bad_index", rosbag::compression::Uncompressed);
+  std::string bytes;
+  {
+    std::ifstream in(file, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const std::size_t at = bytes.find("index_pos=");
+  ASSERT_NE(at, std::string::npos);
+  std::uint64_t index_pos = 0;
+  std::memcpy(&index_pos, bytes.data() + at + 10, 8);
+  ++index_pos;  // one byte into the first index record
+  std::memcpy(bytes.data() + at + 10, &index_pos, 8);
+  {
+    std::ofstream out(file, std::ios::binary | std::ios::trunc);
+    out.write(bytes.data(), std::streamsize(bytes.size()));
+  }
+  testing::StageHarness h(bag_stage(file));
+  const auto clouds = h.run_to_end<PointCloud>("cloud");
+  const nlohmann::json m = h.metrics()["stage"];
+  EXPECT_FALSE(m.at("indexed").get<bool>()) << m.dump();
+  EXPECT_FALSE(m.at("incomplete").get<bool>()) << m.dump();
+  ASSERT_EQ(clouds.size(), 20u);
+  expect_first_scans(clouds);
+  fs::remove(file);
 }
 
 TEST(RosbagSource, ABagCutInsideItsHeaderIsNotABag) {
