@@ -55,14 +55,9 @@ say "simulating"
 "$cli" simulate tiny -n 2 --seed 1 -q -o "$work/sim.bag"
 
 # ---------------------------------------------------------------------------------------------
-# Shared helpers, imported by both pythons.
-cp "$here/seeds/corpus_lib.py" "$work/"
-
-# ---------------------------------------------------------------------------------------------
 # 2. PCD, KITTI, pcap and raw packet seeds (python3, no ROS).
 say "pcd, kitti, pcap, packets"
-cp "$here/seeds/gen_main.py" "$work/"
-"$PY" "$work/gen_main.py"
+"$PY" "$here/seeds/gen_main.py"
 
 # Our own writer's bag: three 60-point frames with their labels (PointCloud2 + /tf).
 "$cli" convert "$work/small" -o "$work/cli_small.bag" -q
@@ -70,8 +65,7 @@ cp "$here/seeds/gen_main.py" "$work/"
 # ---------------------------------------------------------------------------------------------
 # 3. ROS 1 messages and bags (the rosbag python module).
 say "ros messages, bags"
-cp "$here/seeds/gen_ros.py" "$work/"
-"$ROSPY" "$work/gen_ros.py" 2> >(grep -v "md5sum of loaded type" >&2)
+"$ROSPY" "$here/seeds/gen_ros.py" 2> >(grep -v "md5sum of loaded type" >&2)
 
 # ---------------------------------------------------------------------------------------------
 # 4. Sample files, their sidecars and origins, and models: tests/fuzz/corpus_pipeline.yaml on the
@@ -98,8 +92,7 @@ train f1-f4 random_trees random_trees_f1-f4 classify.trees=3 classify.max_depth=
 train f2_f5 random_trees random_trees_f2_f5 classify.trees=2 classify.max_depth=3 classify.active_vars=2
 train paper random_trees random_trees_paper_71 classify.trees=4 classify.max_depth=3
 
-cp "$here/seeds/gen_samples.py" "$work/"
-"$PY" "$work/gen_samples.py"
+"$PY" "$here/seeds/gen_samples.py"
 
 # ---------------------------------------------------------------------------------------------
 # 5. Shipped pipelines, scenarios and sweeps.
@@ -110,8 +103,7 @@ for p in demo.yaml segmentation/four_clusterers.yaml segmentation/kitti.yaml cla
   cp "$root/pipelines/$p" "$corpus/pipeline_yaml/$(echo "$p" | tr / _)"
 done
 
-cp "$here/seeds/gen_yaml.py" "$work/"
-"$PY" "$work/gen_yaml.py"
+"$PY" "$here/seeds/gen_yaml.py"
 
 # ---------------------------------------------------------------------------------------------
 # 6. Dictionaries.

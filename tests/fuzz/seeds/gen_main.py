@@ -1,5 +1,5 @@
 import math, os, struct, sys
-sys.path.insert(0, os.environ["PNLIDAR_WORK"])
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # corpus_lib beside this file
 from corpus_lib import *
 
 # ---- PCD: 40 points of frame 0 (20 of people, 20 of the room), as our writer lays them out ----

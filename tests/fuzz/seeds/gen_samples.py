@@ -1,5 +1,5 @@
 import json, os, sys
-sys.path.insert(0, os.environ["PNLIDAR_WORK"])
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # corpus_lib beside this file
 from corpus_lib import *
 
 def lines(run, name="samples.libsvm"):
