@@ -243,6 +243,7 @@ void ClusterRefiner::emit_parts(const clustering::CloudView& cloud, std::span<co
   }
   auto too_wide = [&](std::size_t l) {  // a cell of margin at each end for rounding at the borders
     const auto& s = label_cells_span_[l];
+    if (s[2] < s[0]) return true;  // no cell, so no point to box (and the span's ends overflow int)
     const float inner = config_.join_max_width / grid_.cell();
     return float(s[2] - s[0] - 2) > inner || float(s[3] - s[1] - 2) > inner;
   };

@@ -92,7 +92,8 @@ TEST(ClusterFeatureStage, DefaultsToThePapersSet) {
 TEST(ClusterFeatureStage, IntensityRangeIsAParameter) {
   const Scene s;
   // Over [0, 80], 3.2 per bin: 40 -> bin 12, 60 -> bin 18.
-  const auto row = run("set: [f9], intensity_range: [0, 80]", s.list())->row(1);
+  const auto out = run("set: [f9], intensity_range: [0, 80]", s.list());  // row() views into it
+  const auto row = out->row(1);
   EXPECT_FLOAT_EQ(row[2 + 12], 0.5f);
   EXPECT_FLOAT_EQ(row[2 + 18], 0.5f);
 }

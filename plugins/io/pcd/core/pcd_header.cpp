@@ -11,6 +11,7 @@ namespace {
 // A binary file that is not a PCD would otherwise be scanned to its end for a DATA line.
 constexpr int kMaxHeaderLines = 200;
 constexpr std::size_t kMaxHeaderLineLength = 65536;
+constexpr std::uint64_t kMaxCount = 65536;
 
 std::vector<std::string> split_words(const std::string& line) {
   std::vector<std::string> words;
@@ -76,6 +77,9 @@ class HeaderParser {
       for (std::size_t i = 1; i < w.size(); ++i) {
         std::uint64_t c = number(w[i], "COUNT");
         if (c == 0) fail("COUNT of field '" + h_.fields[i - 1].name + "' is 0");
+        // The largest PCL descriptors have a few hundred elements; PCL keeps a point's size in
+        // an int, which a count like 2^31 overflows (found by fuzzing).
+        if (c > kMaxCount) fail("COUNT of field '" + h_.fields[i - 1].name + "' is " + w[i] + "; at most " + std::to_string(kMaxCount));
         h_.fields[i - 1].count = int(c);
       }
       return;

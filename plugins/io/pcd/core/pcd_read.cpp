@@ -84,13 +84,31 @@ void set_relative_times(const std::vector<double>& seconds, std::vector<ScanPoin
   for (std::size_t i = 0; i < points.size(); ++i) points[i].time = float(seconds[i] - t0);
 }
 
+std::uint64_t point_bytes_of(const PcdHeader& header) {
+  std::uint64_t bytes = 0;
+  for (const PcdField& f : header.fields) bytes += std::uint64_t(f.size) * std::uint64_t(f.count);
+  return bytes;
+}
+
+// A binary body holds POINTS points of the fields' size, and the file must hold them: checked
+// here in 64 bits, because PCL computes it in int.
+void check_binary_size(std::istream& in, const PcdHeader& header, const std::string& name) {
+  const std::streampos body = in.tellg();
+  in.seekg(0, std::ios::end);
+  const std::uint64_t left = std::uint64_t(in.tellg() - body);
+  const std::uint64_t point_bytes = point_bytes_of(header);
+  if (point_bytes != 0 && header.points > left / point_bytes)
+    throw std::runtime_error(name + ": the binary body holds " + std::to_string(left) + " bytes; the header's " +
+                             std::to_string(header.points) + " points of " + std::to_string(point_bytes) +
+                             " bytes need more: the file is truncated or corrupt");
+}
+
 // A binary_compressed body starts with its compressed and uncompressed sizes. PCL allocates
 // what the second one claims before it checks anything (a corrupt file asked for 3.9 GB, found
 // by fuzzing), so both are checked first: the uncompressed size is what the header's points
 // take, the compressed one what the file holds.
 void check_compressed_sizes(std::istream& in, const PcdHeader& header, const std::string& name) {
-  std::uint64_t point_bytes = 0;
-  for (const PcdField& f : header.fields) point_bytes += std::uint64_t(f.size) * std::uint64_t(f.count);
+  const std::uint64_t point_bytes = point_bytes_of(header);
   const std::streampos body = in.tellg();
   in.seekg(0, std::ios::end);
   const std::uint64_t left = std::uint64_t(in.tellg() - body);
@@ -115,6 +133,7 @@ Scan read_pcd(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw std::runtime_error(name + ": cannot open the file");
   const PcdHeader header = parse_pcd_header(in, name);
+  if (header.data == "binary") check_binary_size(in, header, name);
   if (header.data == "binary_compressed") check_compressed_sizes(in, header, name);
   in.close();
 

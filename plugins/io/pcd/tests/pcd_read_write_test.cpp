@@ -140,7 +140,17 @@ TEST(PcdReadWrite, ReportsATruncatedFileByName) {
   std::string bytes = encode_pcd_binary(sample_scan(false));
   bytes.resize(bytes.size() - 100);
   const auto file = dir.write("short.pcd", bytes);
-  EXPECT_THAT(error_of(file), HasSubstr(file.string() + ": the point data does not match the header (50 points"));
+  EXPECT_THAT(error_of(file), HasSubstr(file.string() + ": the binary body holds "));
+  EXPECT_THAT(error_of(file), HasSubstr("the header's 50 points of "));
+}
+
+// Found by fuzzing: PCL keeps a point's size in an int, and COUNT 2147483647 overflowed it
+// into reading outside the file's mapping.
+TEST(PcdReadWrite, RefusesACountPclCannotHold) {
+  ScratchDir dir;
+  const auto file = dir.write("count.pcd", "VERSION 0.7\nFIELDS x y z\nSIZE 8 4 4\nTYPE F F F\nCOUNT 2147483647 1 1\n"
+                                           "WIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA binary\n0123456789abcdef");
+  EXPECT_THAT(error_of(file), HasSubstr(file.string() + ":5: COUNT of field 'x' is 2147483647; at most 65536"));
 }
 
 TEST(PcdReadWrite, ReportsAnAsciiFileWithTooFewPoints) {

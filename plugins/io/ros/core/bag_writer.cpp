@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include <nav_msgs/Odometry.h>
 #include <rosbag/bag.h>
@@ -105,9 +106,11 @@ void BagWriter::close() {
     impl_->bag->close();
   } catch (const std::exception& e) {
     // A bag whose index could not be written (a full disk) stays open, and rosbag::Bag's
-    // destructor would throw closing it again, which ends the process. It is let go, never
-    // destroyed: its file stays open until the process exits.
-    (void)impl_->bag.release();
+    // destructor would throw closing it again, which ends the process. It is kept, never
+    // destroyed, in a list that lives as long as the process (so it is not a leak either):
+    // its file stays open until the process exits.
+    static auto* const unclosable = new std::vector<std::unique_ptr<rosbag::Bag>>();
+    unclosable->push_back(std::move(impl_->bag));
     throw std::runtime_error(impl_->file + ": cannot finish the bag (its index is not written; "
                              "sources.rosbag reads it without one): " + e.what());
   }
