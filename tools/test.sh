@@ -11,7 +11,11 @@ if [ "${1:-}" = "--sanitize" ]; then
   [ "$sanitizers" = "thread" ] && build="$root/build-sanitize-thread"
   PNLIDAR_BUILD_DIR="$build" PNLIDAR_CMAKE_ARGS="-DPNLIDAR_SANITIZE=$sanitizers -DCMAKE_BUILD_TYPE=RelWithDebInfo" \
     "$root/tools/setup.sh"
-  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+  # intercept_tls_get_addr=0: GCC 12's LeakSanitizer misreads glibc 2.36's dynamic TLS of a
+  # dlopened plugin and crashes in its own scan at exit (google/sanitizers#1322); leaks are
+  # still found everywhere else.
+  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:intercept_tls_get_addr=0"
+  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
   export TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1"
   exec ctest --test-dir "$build" --output-on-failure --parallel "$(nproc)" --timeout 1800
 fi
