@@ -79,9 +79,9 @@ if(PNLIDAR_FUZZ_PCAP_FOUND)
                       LIBRARIES pnlidar_velodyne_core PkgConfig::PNLIDAR_FUZZ_PCAP)
   target_include_directories(fuzz_pcap PRIVATE "${_velodyne_io}")
 endif()
-if(TARGET pnlidar_rosbag_storage)
+if(TARGET pnlidar_bag_codecs)
   pnlidar_fuzz_target(rosbag SOURCES "${_velodyne_io}/ros1_bag.cpp" "${_velodyne_io}/ros1_bag_scan.cpp"
-                      LIBRARIES pnlidar_velodyne_core pnlidar_rosbag_storage ${PNLIDAR_LIB_roslz4} ${PNLIDAR_LIB_bz2})
+                      "${_velodyne_io}/ros1_bag_records.cpp" LIBRARIES pnlidar_velodyne_core pnlidar_bag_codecs)
   target_include_directories(fuzz_rosbag PRIVATE "${_velodyne_io}")
 endif()
 

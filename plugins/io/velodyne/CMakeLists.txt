@@ -1,6 +1,6 @@
 # Two sources of Velodyne VLP-16 / VLP-32C data: sources.pcap (libpcap) and sources.rosbag
-# (Debian's librosbag_storage). Each is skipped with a warning when its library is missing,
-# so the tree still builds without it. The decoder core, the decoding parameters both share
+# (our own bag reader; roslz4 and bz2 for compressed chunks). Each is skipped with a warning
+# when its library is missing, so the tree still builds without it. The decoder core, the decoding parameters both share
 # and the test support (synthetic packets) are in plugins/io/common/velodyne, where
 # sources.ros uses them too.
 set(_support "${PNLIDAR_VELODYNE_TEST_SUPPORT_DIR}")
@@ -29,11 +29,14 @@ else()
 endif()
 
 # --- sources.rosbag -------------------------------------------------------------------------
-if(TARGET pnlidar_rosbag_storage)
+if(TARGET pnlidar_bag_codecs)
   pnlidar_add_plugin(io_rosbag
-    SOURCES stages/rosbag_source.cpp io/ros1_bag.cpp io/ros1_bag_scan.cpp
-    LIBRARIES pnlidar_velodyne_stage pnlidar_rosbag_storage ${PNLIDAR_LIB_roslz4} ${PNLIDAR_LIB_bz2})
-  if(PNLIDAR_BUILD_TESTS)
+    SOURCES stages/rosbag_source.cpp io/ros1_bag.cpp io/ros1_bag_scan.cpp io/ros1_bag_records.cpp
+    LIBRARIES pnlidar_velodyne_stage pnlidar_bag_codecs)
+  # The tests write their bags with librosbag_storage.
+  if(PNLIDAR_BUILD_TESTS AND NOT TARGET pnlidar_rosbag_storage)
+    message(WARNING "velodyne: librosbag not usable (missing: ${PNLIDAR_ROSBAG_MISSING}); velodyne_rosbag_test is not built")
+  elseif(PNLIDAR_BUILD_TESTS)
     add_executable(velodyne_rosbag_test tests/rosbag_source_test.cpp "${_support}/synthetic_packets.cpp")
     target_include_directories(velodyne_rosbag_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/tests" "${_support}")
     target_link_libraries(velodyne_rosbag_test PRIVATE pnlidar::framework pnlidar_velodyne_core
@@ -50,6 +53,6 @@ if(TARGET pnlidar_rosbag_storage)
     gtest_discover_tests(velodyne_rosbag_test DISCOVERY_TIMEOUT 60)
   endif()
 else()
-  message(WARNING "velodyne: librosbag not usable (missing: ${PNLIDAR_ROSBAG_MISSING}; apt-get install "
-                  "librosbag-storage-dev); sources.rosbag is not built")
+  message(WARNING "velodyne: roslz4 or bz2 not found (apt-get install libroslz4-dev libbz2-dev); "
+                  "sources.rosbag is not built")
 endif()

@@ -73,7 +73,7 @@ find_path(PNLIDAR_RCPPUTILS_INCLUDE rcpputils/shared_library.hpp PATH_SUFFIXES r
 find_path(PNLIDAR_AMENT_INDEX_INCLUDE ament_index_cpp/get_resource.hpp PATH_SUFFIXES ament_index_cpp)
 set(_rosbag_libs)
 set(_rosbag_missing)
-# roslz4 and bz2 also decompress the chunks of bags read without their index (sources.rosbag).
+# roslz4 and bz2 are also the chunk codecs sources.rosbag reads bags with (see below).
 foreach(_lib rosbag_storage roscpp_serialization rostime cpp_common console_bridge roslz4 bz2)
   find_library(PNLIDAR_LIB_${_lib} ${_lib})
   if(PNLIDAR_LIB_${_lib})
@@ -95,4 +95,14 @@ if(NOT _rosbag_missing)
   target_link_libraries(pnlidar_rosbag_storage INTERFACE ${_rosbag_libs})
 else()
   set(PNLIDAR_ROSBAG_MISSING "${_rosbag_missing}" CACHE INTERNAL "")
+endif()
+
+# sources.rosbag reads bags with its own checked record reader: it needs only the codecs of
+# compressed chunks (Debian's libroslz4-dev and libbz2-dev), not librosbag_storage.
+find_path(PNLIDAR_ROSLZ4_INCLUDE roslz4/lz4s.h)
+find_path(PNLIDAR_BZLIB_INCLUDE bzlib.h)
+if(PNLIDAR_LIB_roslz4 AND PNLIDAR_LIB_bz2 AND PNLIDAR_ROSLZ4_INCLUDE AND PNLIDAR_BZLIB_INCLUDE)
+  add_library(pnlidar_bag_codecs INTERFACE)
+  target_include_directories(pnlidar_bag_codecs SYSTEM INTERFACE ${PNLIDAR_ROSLZ4_INCLUDE} ${PNLIDAR_BZLIB_INCLUDE})
+  target_link_libraries(pnlidar_bag_codecs INTERFACE ${PNLIDAR_LIB_roslz4} ${PNLIDAR_LIB_bz2})
 endif()

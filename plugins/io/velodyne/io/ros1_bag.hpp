@@ -1,7 +1,7 @@
 #pragma once
 
-// Messages of a ROS 1 bag through Debian's librosbag_storage, as raw serialized bytes (no
-// generated message headers needed). Framework-free; keeps rosbag's headers out of callers.
+// Messages of a ROS 1 bag as raw serialized bytes (no generated message headers needed),
+// read by our own checked record reader (ros1_bag_scan.hpp). Framework-free.
 
 #include <cstdint>
 #include <filesystem>
@@ -48,13 +48,12 @@ class Ros1BagReader {
 
   const std::filesystem::path& file() const { return file_; }
   // A bag whose recording did not end has no index: it is read record by record, in the
-  // order it was recorded. Empty for an indexed bag; else why rosbag refused it.
+  // order it was recorded. Empty for an indexed bag; else why its index is not used.
   const std::string& unindexed() const { return unindexed_; }
   // Where such a bag is cut short (the first incomplete record); every message before it is read.
   std::optional<std::uint64_t> truncated_at() const { return truncated_at_; }
 
  private:
-  bool next_unindexed(Message& out);
   std::filesystem::path file_;
   std::string unindexed_;
   std::optional<std::uint64_t> truncated_at_;

@@ -3,104 +3,18 @@
 #include <algorithm>
 #include <cstring>
 #include <stdexcept>
-
-#include <bzlib.h>
-#include <roslz4/lz4s.h>
+#include <tuple>
 
 namespace pnlidar::velodyne {
+
+using namespace bag;
 
 namespace {
 
 constexpr char kMagic[] = "#ROSBAG V2.0\n";
 constexpr std::size_t kMagicSize = sizeof(kMagic) - 1;
-constexpr std::uint8_t kMessageData = 0x02, kBagHeader = 0x03, kIndexData = 0x04, kChunk = 0x05, kChunkInfo = 0x06,
-                        kConnection = 0x07;
-// rosbag record cuts chunks at 768 KiB; a chunk that claims more than this is corrupt, and
-// allocating what it claims would be the damage.
-constexpr std::uint32_t kMaxChunkBytes = 1u << 30;
 
-std::uint32_t u32(const std::uint8_t* p) {
-  std::uint32_t v;
-  std::memcpy(&v, p, 4);
-  return v;
-}
-
-// A record header: fields "name=value", each preceded by its length.
-struct Fields {
-  std::map<std::string, std::string> values;
-  bool has(const std::string& k) const { return values.count(k) > 0; }
-  const std::string& at(const std::string& k) const {
-    auto it = values.find(k);
-    if (it == values.end()) throw std::runtime_error("a record header has no field '" + k + "'");
-    return it->second;
-  }
-  std::uint8_t op() const {
-    const std::string& v = at("op");
-    if (v.size() != 1) throw std::runtime_error("a record header's op is not one byte");
-    return std::uint8_t(v[0]);
-  }
-  std::uint32_t u32_of(const std::string& k) const {
-    const std::string& v = at(k);
-    if (v.size() != 4) throw std::runtime_error("a record header's '" + k + "' is not 4 bytes");
-    return u32(reinterpret_cast<const std::uint8_t*>(v.data()));
-  }
-  std::uint64_t u64_of(const std::string& k) const {
-    const std::string& v = at(k);
-    if (v.size() != 8) throw std::runtime_error("a record header's '" + k + "' is not 8 bytes");
-    std::uint64_t x;
-    std::memcpy(&x, v.data(), 8);
-    return x;
-  }
-};
-
-// Whether an index record agrees with its own size: the counts of index and chunk-info
-// records against their data (librosbag_storage reads as many entries as the count says).
-bool index_record_consistent(const Fields& f, std::uint8_t op, std::uint64_t data_size) {
-  if (op == kIndexData) return f.u32_of("ver") == 1 && std::uint64_t(f.u32_of("count")) * 12 == data_size;
-  if (op == kChunkInfo) return f.u32_of("ver") == 1 && std::uint64_t(f.u32_of("count")) * 8 == data_size;
-  return true;
-}
-
-Fields parse_fields(std::span<const std::uint8_t> h) {
-  Fields f;
-  std::size_t i = 0;
-  while (i + 4 <= h.size()) {
-    const std::uint32_t n = u32(h.data() + i);
-    i += 4;
-    if (n > h.size() - i) throw std::runtime_error("a record header field runs past its header");
-    const std::string field(reinterpret_cast<const char*>(h.data() + i), n);
-    i += n;
-    const auto eq = field.find('=');
-    if (eq == std::string::npos) throw std::runtime_error("a record header field has no '='");
-    f.values[field.substr(0, eq)] = field.substr(eq + 1);
-  }
-  return f;
-}
-
-// One record in `bytes` at `pos`: its header fields and data; nullopt when it is cut short.
-struct Record {
-  Fields fields;
-  std::span<const std::uint8_t> data;
-  std::size_t end = 0;
-};
-std::optional<Record> record_at(std::span<const std::uint8_t> bytes, std::size_t pos) {
-  if (bytes.size() - pos < 4) return std::nullopt;
-  const std::uint32_t hlen = u32(bytes.data() + pos);
-  if (bytes.size() - pos - 4 < std::uint64_t(hlen) + 4) return std::nullopt;
-  Record r;
-  r.fields = parse_fields(bytes.subspan(pos + 4, hlen));
-  const std::size_t data_at = pos + 4 + hlen + 4;
-  const std::uint32_t dlen = u32(bytes.data() + pos + 4 + hlen);
-  if (bytes.size() - data_at < dlen) return std::nullopt;
-  r.data = bytes.subspan(data_at, dlen);
-  r.end = data_at + dlen;
-  return r;
-}
-
-Ros1BagScan::Connection connection_of(const Record& r) {
-  const Fields c = parse_fields(r.data);  // the connection header: topic, type, md5sum, ...
-  return {r.fields.at("topic"), c.has("type") ? c.at("type") : std::string()};
-}
+std::string byte_text(std::uint64_t pos) { return "byte " + std::to_string(pos); }
 
 }  // namespace
 
@@ -111,10 +25,15 @@ Ros1BagScan::Ros1BagScan(std::filesystem::path file) : file_(std::move(file)) {
   char magic[kMagicSize];
   if (!in_.read(magic, kMagicSize) || std::memcmp(magic, kMagic, kMagicSize) != 0)
     throw std::runtime_error("not a ROS 1 bag of version 2.0 (no '#ROSBAG V2.0' line)");
-  survey();
+  // The records outside the chunks first: for a whole, indexed bag they are all that is needed.
+  survey(false);
+  decide_indexed();
+  if (!indexed_) {
+    reset_survey();
+    survey(true);
+  }
   if (connections_.empty())
-    throw std::runtime_error(truncated_at_ ? "it is cut short at byte " + std::to_string(*truncated_at_) +
-                                                 ", before any message"
+    throw std::runtime_error(truncated_at_ ? "it is cut short at " + byte_text(*truncated_at_) + ", before any message"
                                            : std::string("it holds no connection"));
 }
 
@@ -126,9 +45,20 @@ struct Ros1BagScan::TopRecord {
   bool cut = false;
 };
 
-// Walks the top-level records one by one, never holding more than one chunk. Whether the
-// index can be trusted is decided here too: librosbag_storage follows its positions unchecked.
-void Ros1BagScan::survey() {
+void Ros1BagScan::reset_survey() {
+  connections_.clear();
+  counts_.clear();
+  chunks_.clear();
+  index_.clear();
+  truncated_at_.reset();
+  record_starts_.clear();
+  chunk_starts_.clear();
+}
+
+// Walks the top-level records one by one, never holding more than one chunk; with
+// `read_chunks`, the records inside each chunk too (a bag without an index has its connections
+// and messages only there).
+void Ros1BagScan::survey(bool read_chunks) {
   std::uint64_t pos = kMagicSize;
   while (pos < file_size_) {
     const std::optional<TopRecord> r = read_top_record(pos);
@@ -137,10 +67,21 @@ void Ros1BagScan::survey() {
       break;
     }
     record_starts_.insert(pos);
-    if (!survey_record(*r)) break;
+    if (!survey_record(*r, read_chunks)) break;
     pos = r->data_at + r->data_size;
   }
-  index_sound_ = index_sound_ && !truncated_at_ && index_pos_ != 0 && record_starts_.count(index_pos_) > 0;
+}
+
+// Whether the index can be read: rosbag writes it, with a connection record for each
+// connection, after the last chunk when the recording ends.
+void Ros1BagScan::decide_indexed() {
+  indexed_ = index_consistent_ && !truncated_at_ && index_pos_ != 0 && record_starts_.count(index_pos_) > 0;
+  for (const IndexEntry& e : index_) {
+    if (!indexed_) break;
+    indexed_ = connections_.count(e.connection) > 0 && e.offset < chunks_[e.chunk].size;
+  }
+  if (!indexed_) return;
+  for (const IndexEntry& e : index_) ++counts_[connections_.at(e.connection).topic];
 }
 
 // The header of the record at `pos`; nullopt when the file ends before its data length.
@@ -161,57 +102,74 @@ std::optional<Ros1BagScan::TopRecord> Ros1BagScan::read_top_record(std::uint64_t
 }
 
 // One top-level record; false when the survey ends at it (the file is cut short there).
-bool Ros1BagScan::survey_record(const TopRecord& r) {
+bool Ros1BagScan::survey_record(const TopRecord& r, bool read_chunks) {
   const std::uint8_t op = r.fields.op();
-  if (!r.cut && !index_record_consistent(r.fields, op, r.data_size)) index_sound_ = false;
+  if (!r.cut && !index_record_consistent(r.fields, op, r.data_size)) index_consistent_ = false;
+  if (op == kChunk) return survey_chunk(r, read_chunks);
+  if (r.cut) {
+    truncated_at_ = r.pos;
+    return false;
+  }
   if (op == kBagHeader) {
     index_pos_ = r.fields.u64_of("index_pos");
-  } else if (op == kChunk) {
-    Chunk c{r.data_at, r.data_size, r.fields.at("compression"), r.fields.u32_of("size")};
-    if (c.size > kMaxChunkBytes)
-      throw std::runtime_error("a chunk at byte " + std::to_string(r.pos) + " claims " + std::to_string(c.size) +
-                               " bytes uncompressed");
-    if (r.cut && c.compression != "none") {  // a compressed chunk cannot be read in part
-      truncated_at_ = r.pos;
-      return false;
-    }
-    chunks_.push_back(c);
-    chunk_starts_.insert(r.pos);
-    load_chunk(chunks_.size() - 1);
-    survey_records(records_);
-    if (truncated_at_) return false;
-  } else if (op == kConnection && !r.cut) {
+  } else if (op == kConnection) {
     read_data(r);
-    connections_.emplace(r.fields.u32_of("conn"), connection_of(Record{r.fields, raw_, 0}));
-  } else if (op == kIndexData && !r.cut) {
-    // Each entry (time, offset) must point at a record of the chunk just read.
-    read_data(r);
-    for (std::size_t k = 0; k + 12 <= raw_.size(); k += 12)
-      if (!chunk_record_starts_.count(u32(raw_.data() + k + 8))) index_sound_ = false;
-  } else if (op == kChunkInfo && !r.cut) {
-    if (!chunk_starts_.count(r.fields.u64_of("chunk_pos"))) index_sound_ = false;
-  }
-  if (r.cut) {
-    if (op != kChunk) truncated_at_ = r.pos;
-    return false;
+    connections_.emplace(r.fields.u32_of("conn"), connection_of(r.fields, raw_));
+  } else if (op == kIndexData) {
+    note_index_entries(r);
+  } else if (op == kChunkInfo) {
+    if (!chunk_starts_.count(r.fields.u64_of("chunk_pos"))) index_consistent_ = false;
   }
   return true;
 }
 
+bool Ros1BagScan::survey_chunk(const TopRecord& r, bool read_chunks) {
+  Chunk c{r.pos, r.data_at, r.data_size, r.fields.at("compression"), r.fields.u32_of("size")};
+  if (c.size > kMaxChunkBytes)
+    throw std::runtime_error("a chunk at " + byte_text(r.pos) + " claims " + std::to_string(c.size) +
+                             " bytes uncompressed");
+  if (r.cut && (c.compression != "none" || !read_chunks)) {  // a compressed chunk cannot be read in part
+    truncated_at_ = r.pos;
+    return false;
+  }
+  chunks_.push_back(c);
+  chunk_starts_.insert(r.pos);
+  if (!read_chunks) return true;
+  load_chunk(chunks_.size() - 1);
+  survey_chunk_records(records_);
+  if (r.cut && !truncated_at_) truncated_at_ = r.data_at + r.data_size;  // cut between two of its records
+  return !truncated_at_;
+}
+
+// An index record follows its chunk: one entry (time, offset in the chunk) per message of
+// one connection.
+void Ros1BagScan::note_index_entries(const TopRecord& r) {
+  if (chunks_.empty() || !index_record_consistent(r.fields, kIndexData, r.data_size)) {
+    index_consistent_ = false;
+    return;
+  }
+  read_data(r);
+  const std::uint32_t connection = r.fields.u32_of("conn");
+  const auto chunk = std::uint32_t(chunks_.size() - 1);
+  for (std::size_t k = 0; k + 12 <= raw_.size(); k += 12) {
+    const double time = double(u32(raw_.data() + k)) + double(u32(raw_.data() + k + 4)) * 1e-9;
+    index_.push_back({time, connection, chunk, u32(raw_.data() + k + 8)});
+  }
+}
+
 void Ros1BagScan::read_data(const TopRecord& r) {
   raw_.resize(r.data_size);
+  in_.clear();
   in_.seekg(std::streamoff(r.data_at));
   if (!in_.read(reinterpret_cast<char*>(raw_.data()), std::streamsize(r.data_size)))
-    throw std::runtime_error("cannot read the record at byte " + std::to_string(r.pos));
+    throw std::runtime_error("cannot read the record at " + byte_text(r.pos));
 }
 
 // The records of one (decompressed) chunk: connections are learned, messages counted. A
 // record cut short (an uncompressed chunk of a file cut short) ends the survey there.
-void Ros1BagScan::survey_records(std::span<const std::uint8_t> records) {
+void Ros1BagScan::survey_chunk_records(std::span<const std::uint8_t> records) {
   std::size_t pos = 0;
-  chunk_record_starts_.clear();
   while (pos < records.size()) {
-    chunk_record_starts_.insert(pos);
     auto r = record_at(records, pos);
     if (!r) {
       truncated_at_ = chunks_.back().data_offset + pos;
@@ -219,7 +177,7 @@ void Ros1BagScan::survey_records(std::span<const std::uint8_t> records) {
       return;
     }
     const std::uint8_t op = r->fields.op();
-    if (op == kConnection) connections_.emplace(r->fields.u32_of("conn"), connection_of(*r));
+    if (op == kConnection) connections_.emplace(r->fields.u32_of("conn"), connection_of(r->fields, r->data));
     if (op == kMessageData) {
       auto c = connections_.find(r->fields.u32_of("conn"));
       if (c != connections_.end()) ++counts_[c->second.topic];
@@ -228,33 +186,19 @@ void Ros1BagScan::survey_records(std::span<const std::uint8_t> records) {
   }
 }
 
-// Reads chunk k's records into records_ (decompressed); false when it cannot be.
-bool Ros1BagScan::load_chunk(std::size_t k) {
+// Reads chunk k's records into records_ (decompressed).
+void Ros1BagScan::load_chunk(std::size_t k) {
   const Chunk& c = chunks_[k];
+  loaded_chunk_ = k;
   raw_.resize(c.data_size);
   in_.clear();
   in_.seekg(std::streamoff(c.data_offset));
   if (!in_.read(reinterpret_cast<char*>(raw_.data()), std::streamsize(c.data_size)))
-    throw std::runtime_error("cannot read a chunk at byte " + std::to_string(c.data_offset));
-  if (c.compression == "none") {
+    throw std::runtime_error("cannot read the chunk at " + byte_text(c.pos));
+  if (c.compression == "none")
     records_.swap(raw_);
-    return true;
-  }
-  records_.resize(c.size);
-  unsigned int size = c.size;
-  int rc = -1;
-  if (c.compression == "lz4")
-    rc = roslz4_buffToBuffDecompress(reinterpret_cast<char*>(raw_.data()), unsigned(raw_.size()),
-                                     reinterpret_cast<char*>(records_.data()), &size);
-  else if (c.compression == "bz2")
-    rc = BZ2_bzBuffToBuffDecompress(reinterpret_cast<char*>(records_.data()), &size,
-                                    reinterpret_cast<char*>(raw_.data()), unsigned(raw_.size()), 0, 0);
   else
-    throw std::runtime_error("a chunk has the unknown compression '" + c.compression + "'");
-  if (rc != 0 || size != c.size)
-    throw std::runtime_error("a " + c.compression + " chunk at byte " + std::to_string(c.data_offset) +
-                             " does not decompress");
-  return true;
+    decompress(c.compression, raw_, c.size, records_, "chunk at " + byte_text(c.pos));
 }
 
 std::vector<Ros1BagScan::Topic> Ros1BagScan::topics() const {
@@ -269,13 +213,43 @@ std::vector<Ros1BagScan::Topic> Ros1BagScan::topics() const {
 }
 
 void Ros1BagScan::select(const std::vector<std::string>& topics) {
-  selected_ = topics;
+  selected_.clear();
+  for (const auto& entry : connections_)
+    if (std::find(topics.begin(), topics.end(), entry.second.topic) != topics.end()) selected_.insert(entry.first);
   chunk_ = 0;
+  loaded_chunk_ = SIZE_MAX;
   records_.clear();
   pos_ = 0;
+  next_entry_ = 0;
+  plan_.clear();
+  if (!indexed_) return;
+  for (const IndexEntry& e : index_)
+    if (is_selected(e.connection)) plan_.push_back(e);
+  // Time order, and the order recorded among messages of the same time.
+  std::sort(plan_.begin(), plan_.end(), [](const IndexEntry& a, const IndexEntry& b) {
+    return std::tie(a.time, a.chunk, a.offset) < std::tie(b.time, b.chunk, b.offset);
+  });
 }
 
-bool Ros1BagScan::next(Message& out) {
+bool Ros1BagScan::is_selected(std::uint32_t connection) const { return selected_.count(connection) > 0; }
+
+bool Ros1BagScan::next(Message& out) { return indexed_ ? next_indexed(out) : next_in_order(out); }
+
+bool Ros1BagScan::next_indexed(Message& out) {
+  if (next_entry_ >= plan_.size()) return false;
+  const IndexEntry& e = plan_[next_entry_++];
+  if (loaded_chunk_ != e.chunk) load_chunk(e.chunk);
+  auto r = record_at(records_, e.offset);
+  if (!r || r->fields.op() != kMessageData || r->fields.u32_of("conn") != e.connection)
+    throw std::runtime_error("the index points at byte " + std::to_string(e.offset) + " of the chunk at " +
+                             byte_text(chunks_[e.chunk].pos) + ", where no message of its connection starts");
+  out.connection = &connections_.at(e.connection);
+  out.time = r->fields.time_of("time");
+  out.bytes = r->data;
+  return true;
+}
+
+bool Ros1BagScan::next_in_order(Message& out) {
   for (;;) {
     if (pos_ >= records_.size()) {
       if (chunk_ >= chunks_.size()) return false;
@@ -290,14 +264,10 @@ bool Ros1BagScan::next(Message& out) {
     }
     pos_ = r->end;
     if (r->fields.op() != kMessageData) continue;
-    auto c = connections_.find(r->fields.u32_of("conn"));
-    if (c == connections_.end()) continue;
-    if (std::find(selected_.begin(), selected_.end(), c->second.topic) == selected_.end()) continue;
-    const std::string& t = r->fields.at("time");
-    if (t.size() != 8) throw std::runtime_error("a message's time is not 8 bytes");
-    const auto* tb = reinterpret_cast<const std::uint8_t*>(t.data());
-    out.connection = &c->second;
-    out.time = double(u32(tb)) + double(u32(tb + 4)) * 1e-9;
+    const std::uint32_t connection = r->fields.u32_of("conn");
+    if (!is_selected(connection)) continue;
+    out.connection = &connections_.at(connection);
+    out.time = r->fields.time_of("time");
     out.bytes = r->data;
     return true;
   }

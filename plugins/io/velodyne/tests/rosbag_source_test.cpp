@@ -273,9 +273,12 @@ TEST(RosbagSource, ClearErrorsForBadBags) {
 namespace pnlidar {
 namespace {
 
-// A bag of 20 PointCloud2 scans of 200 points each (scan k's points at x = k + 1 m), written
-// in chunks of about 8 kB, `compression` none or lz4.
-fs::path cloud_bag(const std::string& name, rosbag::compression::CompressionType compression) {
+double in_order(int k) { return 1.0 + 0.1 * k; }
+
+// A bag of 20 PointCloud2 scans of 200 points each (scan k's points at x = k + 1 m, stamped
+// time_of(k)), written in chunks of about 8 kB, `compression` none, lz4 or bz2.
+fs::path cloud_bag(const std::string& name, rosbag::compression::CompressionType compression,
+                   double (*time_of)(int) = in_order) {
   fs::path file = temp_bag(name);
   rosbag::Bag bag(file.string(), rosbag::bagmode::Write);
   bag.setCompression(compression);
@@ -287,9 +290,9 @@ fs::path cloud_bag(const std::string& name, rosbag::compression::CompressionType
       const auto* b = reinterpret_cast<const std::uint8_t*>(xyz);
       data.insert(data.end(), b, b + 12);
     }
-    auto msg = vt::point_cloud2(1.0 + 0.1 * k, {{"x", 0, 7}, {"y", 4, 7}, {"z", 8, 7}}, 12, 200, data);
-    bag.write("/points", ros::Time(1.0 + 0.1 * k), RawRosMessage{"sensor_msgs/PointCloud2",
-                                                                 "1158d486dd51d683ce2f1be655c3c181", msg});
+    auto msg = vt::point_cloud2(time_of(k), {{"x", 0, 7}, {"y", 4, 7}, {"z", 8, 7}}, 12, 200, data);
+    bag.write("/points", ros::Time(time_of(k)), RawRosMessage{"sensor_msgs/PointCloud2",
+                                                              "1158d486dd51d683ce2f1be655c3c181", msg});
   }
   bag.close();
   return file;
@@ -363,6 +366,87 @@ TEST(RosbagSource, ABagWhoseIndexDoesNotMatchItsRecordsIsReadRecordByRecord) {
   ASSERT_EQ(clouds.size(), 20u);
   expect_first_scans(clouds);
   fs::remove(file);
+}
+
+// An indexed bag is read in time order, as rosbag reads it, whatever order it was written in.
+TEST(RosbagSource, AnIndexedBagIsReadInTimeOrder) {
+  for (auto compression : {rosbag::compression::Uncompressed, rosbag::compression::LZ4, rosbag::compression::BZ2}) {
+    SCOPED_TRACE(int(compression));
+    // The second ten scans written carry the earlier times.
+    const fs::path file = cloud_bag("time_order", compression, [](int k) { return k < 10 ? 3.0 + 0.1 * k : 1.0 + 0.1 * k; });
+    testing::StageHarness h(bag_stage(file));
+    const auto clouds = h.run_to_end<PointCloud>("cloud");
+    EXPECT_TRUE(h.metrics()["stage"].at("indexed").get<bool>());
+    ASSERT_EQ(clouds.size(), 20u);
+    for (std::size_t i = 0; i < 20; ++i) {
+      const int k = i < 10 ? int(i) + 10 : int(i) - 10;
+      EXPECT_FLOAT_EQ(clouds[i]->points[0].x, float(k + 1)) << i;
+    }
+    fs::remove(file);
+  }
+}
+
+namespace {
+
+std::string read_bytes(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+void write_bytes(const fs::path& file, const std::string& bytes) {
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), std::streamsize(bytes.size()));
+}
+
+// Where the data of each top-level record with this op starts (and its size).
+std::vector<std::pair<std::size_t, std::uint32_t>> records_with_op(const std::string& bytes, char op) {
+  std::vector<std::pair<std::size_t, std::uint32_t>> out;
+  const std::string op_field = std::string("op=") + op;
+  for (std::size_t pos = 13; pos + 8 <= bytes.size();) {
+    std::uint32_t hlen = 0, dlen = 0;
+    std::memcpy(&hlen, bytes.data() + pos, 4);
+    std::memcpy(&dlen, bytes.data() + pos + 4 + hlen, 4);
+    const std::size_t data = pos + 4 + hlen + 4;
+    if (bytes.substr(pos + 4, hlen).find(op_field) != std::string::npos) out.emplace_back(data, dlen);
+    pos = data + dlen;
+  }
+  return out;
+}
+
+}  // namespace
+
+// Opening an indexed bag reads no chunk: a chunk that does not decompress, or an index entry
+// that points at no message, is found when its messages are reached, and the error names the
+// file, the message and the chunk.
+TEST(RosbagSource, ACorruptChunkOfAnIndexedBagIsFoundWhereItIsRead) {
+  const fs::path file = cloud_bag("bad_chunk", rosbag::compression::LZ4);
+  std::string bytes = read_bytes(file);
+  const auto chunks = records_with_op(bytes, 0x05);
+  ASSERT_GE(chunks.size(), 3u);
+  const auto [data, size] = chunks[2];
+  for (std::size_t i = data + size / 4; i < data + size / 2; ++i) bytes[i] = char(bytes[i] ^ 0x5a);
+  write_bytes(file, bytes);
+  std::string e = error_of(bag_stage(file));
+  EXPECT_NE(e.find(file.string() + ": message "), std::string::npos) << e;
+  EXPECT_NE(e.find("a lz4 chunk at byte"), std::string::npos) << e;
+  EXPECT_NE(e.find("does not decompress"), std::string::npos) << e;
+
+  // An uncompressed bag whose first index entry points one byte past its message.
+  const fs::path plain = cloud_bag("bad_entry", rosbag::compression::Uncompressed);
+  bytes = read_bytes(plain);
+  const auto index = records_with_op(bytes, 0x04);
+  ASSERT_FALSE(index.empty());
+  std::uint32_t offset = 0;
+  std::memcpy(&offset, bytes.data() + index[0].first + 8, 4);  // entry: sec, nsec, offset
+  ++offset;
+  std::memcpy(bytes.data() + index[0].first + 8, &offset, 4);
+  write_bytes(plain, bytes);
+  e = error_of(bag_stage(plain));
+  EXPECT_NE(e.find(plain.string() + ": message 0: the index points at byte " + std::to_string(offset)),
+            std::string::npos) << e;
+  EXPECT_NE(e.find("where no message of its connection starts"), std::string::npos) << e;
+  fs::remove(file);
+  fs::remove(plain);
 }
 
 TEST(RosbagSource, ABagCutInsideItsHeaderIsNotABag) {
