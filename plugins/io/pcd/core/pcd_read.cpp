@@ -90,12 +90,20 @@ std::uint64_t point_bytes_of(const PcdHeader& header) {
   return bytes;
 }
 
-// A binary body holds POINTS points of the fields' size, and the file must hold them: checked
-// here in 64 bits, because PCL computes it in int.
-void check_binary_size(std::istream& in, const PcdHeader& header, const std::string& name) {
+// The bytes from the stream's position (the body, after the header) to the end of the file;
+// the position is kept.
+std::uint64_t bytes_left(std::istream& in) {
   const std::streampos body = in.tellg();
   in.seekg(0, std::ios::end);
   const std::uint64_t left = std::uint64_t(in.tellg() - body);
+  in.seekg(body);
+  return left;
+}
+
+// A binary body holds POINTS points of the fields' size, and the file must hold them: checked
+// here in 64 bits, because PCL computes it in int.
+void check_binary_size(std::istream& in, const PcdHeader& header, const std::string& name) {
+  const std::uint64_t left = bytes_left(in);
   const std::uint64_t point_bytes = point_bytes_of(header);
   if (point_bytes != 0 && header.points > left / point_bytes)
     throw std::runtime_error(name + ": the binary body holds " + std::to_string(left) + " bytes; the header's " +
@@ -109,10 +117,7 @@ void check_binary_size(std::istream& in, const PcdHeader& header, const std::str
 // take, the compressed one what the file holds.
 void check_compressed_sizes(std::istream& in, const PcdHeader& header, const std::string& name) {
   const std::uint64_t point_bytes = point_bytes_of(header);
-  const std::streampos body = in.tellg();
-  in.seekg(0, std::ios::end);
-  const std::uint64_t left = std::uint64_t(in.tellg() - body);
-  in.seekg(body);
+  const std::uint64_t left = bytes_left(in);
   std::uint32_t sizes[2] = {0, 0};
   if (left < 8 || !in.read(reinterpret_cast<char*>(sizes), 8))
     throw std::runtime_error(name + ": the binary_compressed body is cut short before its sizes");
