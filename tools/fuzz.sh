@@ -53,9 +53,6 @@ run_target() {
   local args=("$limit" -timeout=20 -report_slow_units=10 -rss_limit_mb=4096 -print_final_stats=1 "-artifact_prefix=$found/" "$found"
               "$fuzz_src/corpus/$t")
   [ -f "$fuzz_src/dict/$t.dict" ] && args=("-dict=$fuzz_src/dict/$t.dict" "${args[@]}")
-  # librosbag_storage keeps allocations across bags, so libFuzzer would run a leak scan after
-  # every input (5x slower); leaks are still found, by LeakSanitizer when the run ends.
-  [ "$t" = rosbag ] && args=(-detect_leaks=0 "${args[@]}")
   [ -d "$fuzz_src/regressions/$t" ] && args+=("$fuzz_src/regressions/$t")
   local rc=0
   "$build/bin/fuzz_$t" "${args[@]}" > "$build/fuzz-logs/$t.log" 2>&1 || rc=$?
