@@ -92,3 +92,5 @@ add_test(NAME cli.view
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/view_test.sh" "$<TARGET_FILE:pnlidar>" "${PROJECT_SOURCE_DIR}"
                  "${CMAKE_CURRENT_BINARY_DIR}/view")
 set_tests_properties(cli.view PROPERTIES TIMEOUT 120)
+
+pnlidar_scale_test_timeouts()

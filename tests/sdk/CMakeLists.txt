@@ -46,3 +46,5 @@ add_test(NAME sdk.third_party_plugin
 set_tests_properties(sdk.third_party_plugin PROPERTIES LABELS sdk TIMEOUT 300)
 unset(_sdk_generator)
 unset(_sdk_make_program)
+
+pnlidar_scale_test_timeouts()

@@ -79,11 +79,20 @@ if(PNLIDAR_BUILD_TESTS)
                      "$<TARGET_FILE:pnlidar_ros>" "$<TARGET_FILE:ros_probe>" "$<TARGET_FILE:ros_feed>"
                      "${CMAKE_BINARY_DIR}/ros")
     set_tests_properties(ros_node_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400 RUN_SERIAL TRUE)
+    if(PNLIDAR_SANITIZE MATCHES "thread")
+      # Debian's roscpp is built without TSan: messages pass between its threads through
+      # boost::shared_ptr counts TSan cannot see, and every free of one is reported as a race
+      # (over 130 reports a run, all on roscpp's message memory; docs/reliability.md).
+      set_tests_properties(ros_node_test PROPERTIES DISABLED TRUE)
+      message(STATUS "ros: ros_node_test is disabled under TSan (roscpp is not instrumented)")
+    endif()
   endif()
-  if(TARGET pnlidar_io_rosbag_writer)  # sources.rosbag is built with the same library (io/velodyne)
+  if(TARGET pnlidar_io_rosbag_writer)  # sources.rosbag is built where the writer is (the same Debian packages)
     # simulate -> bag -> sources.rosbag: the scans and the /tf poses come back (no master needed).
     add_test(NAME ros_bag_roundtrip_test
              COMMAND bash "${PROJECT_SOURCE_DIR}/tests/ros/bag_roundtrip_test.sh" "$<TARGET_FILE:pnlidar>")
     set_tests_properties(ros_bag_roundtrip_test PROPERTIES TIMEOUT 300)
   endif()
 endif()
+
+pnlidar_scale_test_timeouts()
