@@ -1,5 +1,7 @@
 #include "forest_checks.h"
 
+#include "forest_text.h"
+
 #include <stdexcept>
 #include <vector>
 
@@ -31,10 +33,11 @@ std::vector<double> numbers(const cv::FileNode& root, const char* key) {
 }  // namespace
 
 void check_forest_header(const std::string& text, std::size_t dimension) {
+  check_forest_text(text);
   cv::FileStorage fs;
   try {
     if (!fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY)) refuse("OpenCV cannot read the forest");
-  } catch (const cv::Exception& e) {
+  } catch (const std::exception& e) {  // cv::Exception, or std::length_error from a corrupt length
     refuse(std::string("OpenCV cannot read the forest: ") + e.what());
   }
   const cv::FileNode root = fs["opencv_ml_rtrees"];

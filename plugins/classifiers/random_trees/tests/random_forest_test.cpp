@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "core/forest_text.h"
 #include "core/random_forest.h"
 #include "synthetic_samples.h"
 
@@ -115,18 +116,56 @@ TEST(RandomForest, RefusesBadInput) {
 }
 
 // Found by fuzzing: OpenCV reads this forest (a node's depth edited) into trees whose child
-// indices are -1, which flatten() followed before anything checked them.
+// indices are -1, which flatten() followed before anything checked them. The fuzzer's edit,
+// "depth:           depth: 1", is no longer of the form OpenCV writes and stops at the text
+// check; a depth that is a word is of that form, and the structure check refuses it.
 TEST(RandomForest, RefusesAForestWhoseTreesLinkOutsideTheirNodes) {
   std::ifstream in(PNLIDAR_FUZZ_REGRESSIONS_DIR "/model_json/forest_node_index_out_of_range.json");
   ASSERT_TRUE(in) << "missing fuzz regression input";
   const auto model = nlohmann::json::parse(std::string(std::istreambuf_iterator<char>(in), {}));
-  const auto& payload = model.at("random_trees");
+  std::string text = model.at("random_trees").at("opencv_yaml").get<std::string>();
+  const std::size_t dimension = model.at("dimension").get<std::size_t>();
+  EXPECT_THROW((void)RandomForest::from_text(text, dimension), std::invalid_argument);
+  const std::string edit = "depth:           depth: 1";
+  const std::size_t at = text.find(edit);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, edit.size(), "depth: x");
   try {
-    (void)RandomForest::from_text(payload.at("opencv_yaml").get<std::string>(), model.at("dimension").get<std::size_t>());
+    (void)RandomForest::from_text(text, dimension);
     FAIL() << "the forest was accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("random trees: a tree links to node -1"), std::string::npos) << e.what();
   }
+}
+
+// Found by the plain fuzz driver under TSan, confirmed with valgrind: Debian's OpenCV 4.6
+// reads one byte before its buffer on an empty mapping key. Only the YAML OpenCV's writer
+// emits reaches its reader; everything this class writes is of that form.
+TEST(RandomForest, OnlyYamlOfTheFormOpenCvWritesReachesOpenCv) {
+  const Samples train = testing::gaussian_blobs(10, 10, 3, 2.0, 8);
+  const RandomForest f = RandomForest::train(train.values, train.labels, 3, {});
+  EXPECT_NO_THROW(check_forest_text(f.to_text()));
+  const auto refusal = [](const std::string& text) {
+    try {
+      check_forest_text(text);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  EXPECT_EQ(refusal("%YAML:1.0\n---\nopencv_ml_rtrees:\n   format: 3\n   : 1\n"),
+            "random trees: line 5 of the forest text has an unexpected ':' (not a forest as OpenCV writes it)");
+  EXPECT_NE(refusal("%YAML:1.0\n---\na:\n   - { var:1, :2 }\n").find("line 4"), std::string::npos);
+  EXPECT_NE(refusal("%YAML:1.0\n---\na: \"quoted\"\n").find("line 3"), std::string::npos);
+  EXPECT_NE(refusal("%YAML:1.0\na: 1\n").find("line 2 of the forest text is not '---'"), std::string::npos);
+  EXPECT_EQ(refusal("%YAML:1.0\n---\na: [ 1, -2.5e-01,\n     3 ]\nb:\n   -\n      c: -1.\n   - { d:1, e:[ 1 ] }\n"),
+            "(accepted)");
+
+  std::ifstream in(PNLIDAR_FUZZ_REGRESSIONS_DIR "/model_json/forest_yaml_empty_key.json");
+  ASSERT_TRUE(in) << "missing fuzz regression input";
+  const auto model = nlohmann::json::parse(std::string(std::istreambuf_iterator<char>(in), {}));
+  EXPECT_THROW((void)RandomForest::from_text(model.at("random_trees").at("opencv_yaml").get<std::string>(), 10),
+               std::invalid_argument);
 }
 
 }  // namespace
