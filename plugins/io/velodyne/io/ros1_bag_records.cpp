@@ -1,5 +1,6 @@
 #include "ros1_bag_records.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <stdexcept>
 
@@ -88,20 +89,60 @@ bool index_record_consistent(const Fields& f, std::uint8_t op, std::uint64_t dat
   return true;
 }
 
+namespace {
+
+// bz2 decompressed in steps into a buffer that grows with what actually comes out, up to
+// `size`: a corrupt chunk that claims a gigabyte costs what its data holds, not what it claims.
+// Returns the bytes produced, or -1 when the data is not one whole bz2 stream.
+long long bz2_decompress(std::span<const std::uint8_t> in, std::uint32_t size, std::vector<std::uint8_t>& out) {
+  bz_stream s{};
+  if (BZ2_bzDecompressInit(&s, 0, 0) != BZ_OK) return -1;
+  s.next_in = const_cast<char*>(reinterpret_cast<const char*>(in.data()));  // bzlib only reads it
+  s.avail_in = unsigned(in.size());
+  // One byte beyond the claim: a stream of exactly `size` bytes ends with room to spare, a
+  // longer one fills it.
+  const std::size_t cap = std::size_t(size) + 1;
+  out.resize(std::min<std::size_t>(cap, std::max<std::size_t>(4 * in.size(), 1 << 16)));
+  std::size_t produced = 0;
+  int rc = BZ_OK;
+  while (rc == BZ_OK) {
+    if (produced == out.size()) {
+      if (out.size() == cap) break;  // more than it claims
+      out.resize(std::min<std::size_t>(cap, 2 * out.size()));
+    }
+    s.next_out = reinterpret_cast<char*>(out.data() + produced);
+    s.avail_out = unsigned(out.size() - produced);
+    rc = BZ2_bzDecompress(&s);
+    produced = out.size() - s.avail_out;
+    if (rc == BZ_OK && s.avail_in == 0 && s.avail_out > 0) rc = BZ_DATA_ERROR;  // ends before its stream does
+  }
+  BZ2_bzDecompressEnd(&s);
+  return rc == BZ_STREAM_END ? (long long)produced : -1;
+}
+
+}  // namespace
+
 void decompress(const std::string& compression, std::span<const std::uint8_t> compressed, std::uint32_t size,
                 std::vector<std::uint8_t>& out, const std::string& where) {
-  out.resize(size);
-  unsigned int got = size;
-  int rc = -1;
-  // Both libraries take non-const pointers but only read their input.
-  auto* in = const_cast<char*>(reinterpret_cast<const char*>(compressed.data()));
-  if (compression == "lz4")
-    rc = roslz4_buffToBuffDecompress(in, unsigned(compressed.size()), reinterpret_cast<char*>(out.data()), &got);
-  else if (compression == "bz2")
-    rc = BZ2_bzBuffToBuffDecompress(reinterpret_cast<char*>(out.data()), &got, in, unsigned(compressed.size()), 0, 0);
-  else
+  long long got = -1;
+  if (compression == "lz4") {
+    // LZ4 holds at most about 255 bytes for each compressed byte: a larger claim is corrupt,
+    // and allocating it would be the damage.
+    if (std::uint64_t(size) > 256 * std::uint64_t(compressed.size()) + 65536)
+      throw std::runtime_error("a lz4 " + where + " claims " + std::to_string(size) + " bytes from " +
+                               std::to_string(compressed.size()) + ": more than lz4 can hold");
+    out.resize(size);
+    unsigned int n = size;
+    auto* in = const_cast<char*>(reinterpret_cast<const char*>(compressed.data()));  // roslz4 only reads it
+    if (roslz4_buffToBuffDecompress(in, unsigned(compressed.size()), reinterpret_cast<char*>(out.data()), &n) == 0)
+      got = n;
+  } else if (compression == "bz2") {
+    got = bz2_decompress(compressed, size, out);
+  } else {
     throw std::runtime_error(where + " has the unknown compression '" + compression + "'");
-  if (rc != 0 || got != size) throw std::runtime_error("a " + compression + " " + where + " does not decompress");
+  }
+  if (got != (long long)size) throw std::runtime_error("a " + compression + " " + where + " does not decompress");
+  out.resize(size);
 }
 
 }  // namespace pnlidar::velodyne::bag

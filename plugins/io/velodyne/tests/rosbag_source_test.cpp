@@ -449,6 +449,24 @@ TEST(RosbagSource, ACorruptChunkOfAnIndexedBagIsFoundWhereItIsRead) {
   fs::remove(plain);
 }
 
+// A chunk's claimed size is not allocated on trust (the fuzzer's 12 kB bag claimed 67 MB of
+// bz2 and took 0.4 s): lz4 holds at most about 255 bytes a compressed byte, and bz2 is
+// decompressed into a buffer that grows with what comes out.
+TEST(RosbagSource, AChunkThatClaimsMoreThanItCanHoldIsRefused) {
+  const fs::path file = cloud_bag("claims", rosbag::compression::LZ4);
+  std::string bytes = read_bytes(file);
+  const std::size_t at = bytes.find("size=", records_with_op(bytes, 0x05)[0].first - 200);
+  ASSERT_NE(at, std::string::npos);
+  const std::uint32_t claim = 1u << 30;
+  std::memcpy(bytes.data() + at + 5, &claim, 4);
+  write_bytes(file, bytes);
+  const std::string e = error_of(bag_stage(file));
+  EXPECT_NE(e.find(file.string() + ": message 0: a lz4 chunk at byte"), std::string::npos) << e;
+  EXPECT_NE(e.find("claims 1073741824 bytes from"), std::string::npos) << e;
+  EXPECT_NE(e.find("more than lz4 can hold"), std::string::npos) << e;
+  fs::remove(file);
+}
+
 TEST(RosbagSource, ABagCutInsideItsHeaderIsNotABag) {
   const fs::path file = cloud_bag("header", rosbag::compression::Uncompressed);
   fs::resize_file(file, 20);
