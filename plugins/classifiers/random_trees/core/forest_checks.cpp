@@ -42,6 +42,10 @@ void check_forest_header(const std::string& text, std::size_t dimension) {
   }
   const cv::FileNode root = fs["opencv_ml_rtrees"];
   if (!root.isMap()) refuse("the text holds no 'opencv_ml_rtrees'");
+  // OpenCV 3 and 4 write format 3; the older formats take other read paths, and OpenCV 4.6
+  // dereferences null on a format 1 forest it does not expect (found by fuzzing).
+  if (const int format = integer(root, "format"); format != 3)
+    refuse("the forest is of format " + std::to_string(format) + "; only format 3 (OpenCV 3 and 4) is read");
   if (integer(root, "is_classifier") != 1) refuse("not a classification forest");
   const int features = integer(root, "var_count");
   if (features < 1 || std::size_t(features) != dimension)

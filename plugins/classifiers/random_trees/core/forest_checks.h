@@ -11,7 +11,7 @@
 
 namespace pnlidar::classify {
 
-// The header of OpenCV's text: a two-class (-1, +1) classification forest over `dimension`
+// The header of OpenCV's text: format 3, a two-class (-1, +1) classification forest over `dimension`
 // ordered features, none of them remapped. Throws std::invalid_argument saying what is wrong.
 void check_forest_header(const std::string& text, std::size_t dimension);
 

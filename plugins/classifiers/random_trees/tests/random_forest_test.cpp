@@ -161,6 +161,17 @@ TEST(RandomForest, OnlyYamlOfTheFormOpenCvWritesReachesOpenCv) {
   EXPECT_EQ(refusal("%YAML:1.0\n---\na: [ 1, -2.5e-01,\n     3 ]\nb:\n   -\n      c: -1.\n   - { d:1, e:[ 1 ] }\n"),
             "(accepted)");
 
+  // Found by libFuzzer: a forest of format 1 (OpenCV 2's) made OpenCV 4.6 dereference null.
+  std::ifstream old_format(PNLIDAR_FUZZ_REGRESSIONS_DIR "/model_json/forest_format_1.json");
+  ASSERT_TRUE(old_format) << "missing fuzz regression input";
+  const auto format_1 = nlohmann::json::parse(std::string(std::istreambuf_iterator<char>(old_format), {}));
+  try {
+    (void)RandomForest::from_text(format_1.at("random_trees").at("opencv_yaml").get<std::string>(), 14);
+    FAIL() << "the forest was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("the forest is of format 1; only format 3"), std::string::npos) << e.what();
+  }
+
   std::ifstream in(PNLIDAR_FUZZ_REGRESSIONS_DIR "/model_json/forest_yaml_empty_key.json");
   ASSERT_TRUE(in) << "missing fuzz regression input";
   const auto model = nlohmann::json::parse(std::string(std::istreambuf_iterator<char>(in), {}));
