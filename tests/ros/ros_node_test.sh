@@ -156,10 +156,12 @@ assert m['dropped_no_pose'] >= 10 and m['scans'] == 0, m
 [ "$(grep -c "no tf from odom to velodyne" "$work/node_tf.log")" -eq 1 ] || fail "the missing tf must be logged once"
 
 # --- 3. Online learning in the node, stopped and started again: it resumes ------------------
+# 8 s of silence before the end: the node must still be up when `rostopic list` (slow on a
+# loaded machine) first sees it and the bag starts (with 3 s, a resumed node once ended first).
 learn() {
   PNLIDAR_SEED_SAMPLES="$work/model/samples/learner.libsvm" "$node" \
     _pipeline:="$root/pipelines/ros/live_learning.yaml" _output:="$work/learning" \
-    _set:="source.end_after_silence=3" >"$work/node_learning_$1.log" 2>&1 &
+    _set:="source.end_after_silence=8" >"$work/node_learning_$1.log" 2>&1 &
   node_pid=$!
   pids+=($node_pid)
   wait_for_topic /pnlidar/markers || fail "the learning node ($1) never advertised"
