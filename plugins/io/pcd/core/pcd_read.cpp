@@ -2,10 +2,13 @@
 // binary_compressed) is PCL's; field lookup and type conversion are ours.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <span>
+#include <sstream>
 #include <stdexcept>
 
 #include <pcl/PCLPointCloud2.h>
@@ -57,12 +60,22 @@ class FieldReader {
   bool present_ = false;
 };
 
-FieldReader field(const pcl::PCLPointCloud2& cloud, std::initializer_list<const char*> names) {
+// The names each optional field goes by in the PCD files of other tools.
+constexpr std::array<const char*, 2> kRingNames{"ring", "channel"};
+constexpr std::array<const char*, 4> kTimeNames{"time", "t", "time_stamp", "timestamp"};
+
+bool has_any(const PcdHeader& header, std::span<const char* const> names) {
+  return std::any_of(names.begin(), names.end(), [&](const char* name) { return header.find(name) != nullptr; });
+}
+
+FieldReader field(const pcl::PCLPointCloud2& cloud, std::span<const char* const> names) {
   for (const char* name : names)
     for (const auto& f : cloud.fields)
       if (f.name == name) return FieldReader(f);
   return {};
 }
+
+std::array<const char*, 1> one(const char* name) { return {name}; }
 
 float finite_or_zero(double v) { return std::isfinite(v) ? float(v) : 0.0f; }
 
@@ -98,6 +111,31 @@ std::uint64_t bytes_left(std::istream& in) {
   const std::uint64_t left = std::uint64_t(in.tellg() - body);
   in.seekg(body);
   return left;
+}
+
+// PCL's header reader does not stop at DATA: it goes on reading lines while they look like
+// header lines, so a FIELDS, POINTS or second DATA line after ours would give PCL another
+// layout than the one checked here (and POINTS is allocated on trust). Such a file is refused.
+// Comment and VERSION lines PCL skips; the first other line ends its header, as here.
+void check_no_header_after_data(std::istream& in, const std::string& name, int data_line) {
+  static constexpr const char* kKeywords[] = {"FIELDS", "COLUMNS", "SIZE",   "TYPE",  "COUNT",
+                                              "WIDTH",  "HEIGHT",  "VIEWPOINT", "POINTS", "DATA"};
+  const std::streampos body = in.tellg();
+  std::string line;
+  for (int number = data_line + 1; std::getline(in, line); ++number) {
+    if (line.empty()) continue;
+    std::istringstream words(line);
+    std::string first;
+    words >> first;
+    if (first.starts_with('#') || first.starts_with("VERSION")) continue;
+    for (const char* keyword : kKeywords)
+      if (first.starts_with(keyword))
+        throw std::runtime_error(name + ":" + std::to_string(number) + ": a header line ('" + keyword +
+                                 "') after DATA: the file is corrupt");
+    break;
+  }
+  in.clear();
+  in.seekg(body);
 }
 
 // A binary body holds POINTS points of the fields' size, and the file must hold them: checked
@@ -138,23 +176,38 @@ Scan read_pcd(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw std::runtime_error(name + ": cannot open the file");
   const PcdHeader header = parse_pcd_header(in, name);
+  check_no_header_after_data(in, name, header.data_line);
   if (header.data == "binary") check_binary_size(in, header, name);
   if (header.data == "binary_compressed") check_compressed_sizes(in, header, name);
   in.close();
+  // A scan with no returns is a valid frame; PCL 1.13 dereferences null on some such files
+  // (found by fuzzing), so it is not asked to read them.
+  if (header.points == 0) {
+    Scan empty;
+    empty.has_ring = has_any(header, kRingNames);
+    empty.has_time = has_any(header, kTimeNames);
+    return empty;
+  }
 
   pcl::PCLPointCloud2 cloud;
   pcl::PCDReader reader;
-  if (reader.read(name, cloud) < 0)
+  int read_status = -1;
+  try {
+    read_status = reader.read(name, cloud);
+  } catch (const std::exception& e) {  // PCL's header reader throws std::out_of_range on some lines
+    throw std::runtime_error(name + ": PCL cannot read the file (" + e.what() + "): the file is corrupt");
+  }
+  if (read_status < 0)
     throw std::runtime_error(name + ": the point data does not match the header (" +
                              std::to_string(header.points) + " points, DATA " + header.data +
                              "): the file is truncated or corrupt");
 
-  const FieldReader x = field(cloud, {"x"}), y = field(cloud, {"y"}), z = field(cloud, {"z"});
-  const FieldReader intensity = field(cloud, {"intensity"});
-  const FieldReader ring = field(cloud, {"ring", "channel"});
-  const FieldReader time = field(cloud, {"time", "t", "time_stamp", "timestamp"});
-  const FieldReader instance = field(cloud, {"instance"});
-  const FieldReader label = field(cloud, {"label"});
+  const FieldReader x = field(cloud, one("x")), y = field(cloud, one("y")), z = field(cloud, one("z"));
+  const FieldReader intensity = field(cloud, one("intensity"));
+  const FieldReader ring = field(cloud, kRingNames);
+  const FieldReader time = field(cloud, kTimeNames);
+  const FieldReader instance = field(cloud, one("instance"));
+  const FieldReader label = field(cloud, one("label"));
   // Integer time fields (Ouster `t`, nebula `time_stamp`) count nanoseconds.
   const double time_scale = time.is_float() ? 1.0 : 1e-9;
 

@@ -153,6 +153,34 @@ TEST(PcdReadWrite, RefusesACountPclCannotHold) {
   EXPECT_THAT(error_of(file), HasSubstr(file.string() + ":5: COUNT of field 'x' is 2147483647; at most 65536"));
 }
 
+// Found by fuzzing: PCL's header reader goes on after DATA while lines look like header lines,
+// so it would read another layout (or a POINTS allocated on trust) than the one checked here;
+// on a bare second DATA line it threw std::out_of_range, a message naming no file.
+TEST(PcdReadWrite, RefusesHeaderLinesAfterData) {
+  ScratchDir dir;
+  const std::string header = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nPOINTS 1\nDATA ascii\n";
+  const auto points = dir.write("points.pcd", header + "# a comment PCL skips\nPOINTS 2000000000\n1 2 3\n");
+  EXPECT_THAT(error_of(points), HasSubstr(points.string() + ":9: a header line ('POINTS') after DATA"));
+  const auto data = dir.write("data.pcd", header + "DATA\n1 2 3\n");
+  EXPECT_THAT(error_of(data), HasSubstr(data.string() + ":8: a header line ('DATA') after DATA"));
+  const auto fine = dir.write("fine.pcd", header + "\n1 2 3\n");
+  ASSERT_EQ(read_pcd(fine).points.size(), 1u);
+  EXPECT_EQ(read_pcd(fine).points[0].z, 3.0f);
+}
+
+// Found by fuzzing: PCL 1.13 read through a null pointer on a binary file of no points with
+// bytes after its header. A scan of no returns is a frame like any other.
+TEST(PcdReadWrite, AFileOfNoPointsIsAnEmptyScan) {
+  ScratchDir dir;
+  const auto file = dir.write("none.pcd", "VERSION 0.7\nFIELDS x y z ring t\nSIZE 4 4 4 2 4\nTYPE F F F U U\n"
+                                          "WIDTH 0\nHEIGHT 1\nPOINTS 0\nDATA binary\n#x\n\n\nile\n");
+  const Scan scan = read_pcd(file);
+  EXPECT_TRUE(scan.points.empty());
+  EXPECT_TRUE(scan.has_ring);
+  EXPECT_TRUE(scan.has_time);
+  EXPECT_TRUE(scan.label.empty());
+}
+
 TEST(PcdReadWrite, ReportsAnAsciiFileWithTooFewPoints) {
   ScratchDir dir;
   const auto file = dir.write("few.pcd", ascii_header("x y z", "4 4 4", "F F F", 3) + "1 2 3\n4 5 6\n");
