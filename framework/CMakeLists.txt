@@ -1,6 +1,11 @@
 configure_file(include/pnlidar/version.h.in
                "${CMAKE_CURRENT_BINARY_DIR}/include/pnlidar/version.h" @ONLY)
 
+# Where the shipped pipelines and scenarios are installed, relative to the library's folder
+# (tools/pnlidar installs pipelines/ to <datadir>/pnlidar/pipelines).
+file(RELATIVE_PATH _pnlidar_libdir_to_pipelines "${CMAKE_INSTALL_FULL_LIBDIR}"
+     "${CMAKE_INSTALL_FULL_DATADIR}/pnlidar/pipelines")
+
 add_library(pnlidar_framework SHARED
   src/diagnostics.cpp
   src/params.cpp
@@ -16,6 +21,7 @@ add_library(pnlidar_framework SHARED
   src/log.cpp
   src/metrics_io.cpp
   src/types_json.cpp
+  src/shipped_files.cpp
   src/testing/stage_harness.cpp
 )
 add_library(pnlidar::framework ALIAS pnlidar_framework)
@@ -33,7 +39,9 @@ target_link_libraries(pnlidar_framework
 target_compile_definitions(pnlidar_framework
   PUBLIC BOOST_DLL_USE_STD_FS
   PRIVATE PNLIDAR_BUILDING_FRAMEWORK
-          PNLIDAR_PLUGIN_SUBDIR="${PNLIDAR_PLUGIN_SUBDIR}")
+          PNLIDAR_PLUGIN_SUBDIR="${PNLIDAR_PLUGIN_SUBDIR}"
+          PNLIDAR_LIBDIR_TO_PIPELINES="${_pnlidar_libdir_to_pipelines}"
+          PNLIDAR_SOURCE_PIPELINES_DIR="${PROJECT_SOURCE_DIR}/pipelines")
 set_target_properties(pnlidar_framework PROPERTIES
   OUTPUT_NAME pnlidar
   VERSION ${PROJECT_VERSION}

@@ -64,6 +64,11 @@ ParamSpec& ParamSpec::above(double v) { min_ = v; min_exclusive_ = true; return 
 ParamSpec& ParamSpec::below(double v) { max_ = v; max_exclusive_ = true; return *this; }
 ParamSpec& ParamSpec::choices(std::vector<std::string> allowed) { choices_ = std::move(allowed); return *this; }
 ParamSpec& ParamSpec::length(std::size_t min, std::size_t max) { min_len_ = min; max_len_ = max; return *this; }
+ParamSpec& ParamSpec::or_shipped(std::string folder, std::string extension) {
+  shipped_folder_ = std::move(folder);
+  shipped_extension_ = std::move(extension);
+  return *this;
+}
 
 std::string ParamSpec::constraint_text() const {
   std::vector<std::string> parts;
@@ -76,6 +81,7 @@ std::string ParamSpec::constraint_text() const {
     parts.push_back(fmt::format("{} {}", max_exclusive_ ? "<" : "<=", number(*max_)));
   }
   if (!choices_.empty()) parts.push_back("one of: " + fmt::format("{}", fmt::join(choices_, ", ")));
+  if (!shipped_folder_.empty()) parts.push_back("or the name of a shipped one in pipelines/" + shipped_folder_);
   if (min_len_ && max_len_) {
     if (*min_len_ == *max_len_) parts.push_back(fmt::format("exactly {} elements", *min_len_));
     else parts.push_back(fmt::format("{} to {} elements", *min_len_, *max_len_));

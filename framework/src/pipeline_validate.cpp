@@ -12,6 +12,7 @@
 
 #include "pnlidar/log.h"
 #include "pnlidar/pipeline.h"
+#include "pnlidar/shipped_files.h"
 
 namespace pnlidar {
 
@@ -66,6 +67,25 @@ std::string shown(const ConfigNode& n) {
   return "null";
 }
 
+// A path relative to `base`; for a parameter that takes shipped files by name, a bare name
+// with no file of that name at `base` is looked up among them. An error message when neither.
+std::string resolve_path(const std::string& value, const ParamSpec& spec, const fs::path& base, ParamValue& out) {
+  const fs::path p(value);
+  const fs::path resolved = (p.is_absolute() ? p : base / p).lexically_normal();
+  out = resolved.string();
+  std::error_code ec;
+  if (spec.shipped_folder().empty() || p.has_parent_path() || fs::exists(resolved, ec)) return {};
+  if (auto shipped = find_shipped_file(spec.shipped_folder(), value, spec.shipped_extension())) {
+    out = shipped->string();
+    return {};
+  }
+  const std::vector<std::string> names = shipped_file_names(spec.shipped_folder(), spec.shipped_extension());
+  const std::string hint = did_you_mean(p.stem().string(), names);
+  return fmt::format("no file '{}', and no shipped file of that name in pipelines/{}{} (shipped: {})",
+                     resolved.string(), spec.shipped_folder(), hint.empty() ? "" : "; did you mean '" + hint + "'?",
+                     names.empty() ? "none found" : fmt::format("{}", fmt::join(names, ", ")));
+}
+
 // Converts one YAML value to the declared type; an error message when it does not fit.
 std::string convert(const ConfigNode& n, const ParamSpec& spec, const fs::path& base, ParamValue& out) {
   auto scalar_as = [&](const ConfigNode& s, ParamType t, ParamValue& v) -> std::string {
@@ -102,9 +122,7 @@ std::string convert(const ConfigNode& n, const ParamSpec& spec, const fs::path& 
       return scalar_as(n, spec.type(), out);
     case ParamType::Path: {
       if (!n.is_scalar() || n.scalar.empty()) return "expected a path";
-      fs::path p(n.scalar);
-      out = (p.is_absolute() ? p : base / p).lexically_normal().string();
-      return {};
+      return resolve_path(n.scalar, spec, base, out);
     }
     case ParamType::StringList:
     case ParamType::DoubleList:

@@ -1,9 +1,11 @@
 // Loading plugins: every way a library can be wrong gives a clear error naming it, and
 // a good plugin's stage types become available.
 
+#include <algorithm>
 #include <fstream>
 
 #include "pnlidar/registry.h"
+#include "pnlidar/shipped_files.h"
 #include "test_support.h"
 
 namespace pnlidar::test {
@@ -128,6 +130,24 @@ TEST(PluginLoader, BuiltinFolderSitsNextToTheFrameworkLibrary) {
   EXPECT_EQ(dir.filename(), "plugins");
   EXPECT_EQ(dir.parent_path().filename(), "pnlidar");
   EXPECT_TRUE(std::filesystem::exists(dir.parent_path().parent_path() / "libpnlidar.so"));
+}
+
+// In the build tree the shipped files are the source tree's pipelines/ (the installed copy
+// is checked by the sdk test, against an installed tree).
+TEST(ShippedFiles, FindsAShippedScenarioByNameWithOrWithoutItsExtension) {
+  const auto dirs = shipped_pipeline_dirs();
+  ASSERT_FALSE(dirs.empty());
+  const auto tiny = find_shipped_file("scenarios", "tiny", ".yaml");
+  ASSERT_TRUE(tiny.has_value());
+  EXPECT_EQ(tiny->filename(), "tiny.yaml");
+  EXPECT_TRUE(std::filesystem::is_regular_file(*tiny));
+  EXPECT_EQ(find_shipped_file("scenarios", "tiny.yaml", ".yaml"), tiny);
+  EXPECT_FALSE(find_shipped_file("scenarios", "no_such_scenario", ".yaml").has_value());
+  EXPECT_FALSE(find_shipped_file("scenarios", "../scenarios/tiny", ".yaml").has_value());  // names only
+  EXPECT_FALSE(find_shipped_file("scenarios", "", ".yaml").has_value());
+  const auto names = shipped_file_names("scenarios", ".yaml");
+  EXPECT_NE(std::find(names.begin(), names.end(), "tiny"), names.end());
+  EXPECT_TRUE(std::is_sorted(names.begin(), names.end()));
 }
 
 }  // namespace

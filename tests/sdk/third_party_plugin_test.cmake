@@ -1,6 +1,6 @@
 # cmake -P script run by the sdk.third_party_plugin test (see CMakeLists.txt here).
 #
-# Inputs (-D): PNLIDAR_BUILD_DIR, PNLIDAR_CONFIG, PNLIDAR_BINDIR, PNLIDAR_LIBDIR, PNLIDAR_PLUGIN_SUBDIR,
+# Inputs (-D): PNLIDAR_BUILD_DIR, PNLIDAR_CONFIG, PNLIDAR_BINDIR, PNLIDAR_LIBDIR, PNLIDAR_DATADIR, PNLIDAR_PLUGIN_SUBDIR,
 # EXAMPLE_SOURCE_DIR, WORK_DIR, GENERATOR, MAKE_PROGRAM, CXX_COMPILER,
 # CXX_COMPILER_LAUNCHER, CXX_FLAGS.
 #
@@ -136,6 +136,19 @@ if(n_loaded GREATER 0)
     string(JSON path GET "${out}" plugins ${i} path)
     expect_under("built-in plugin ${path} comes from the prefix" "${path}" "${plugin_dir}")
   endforeach()
+endif()
+
+# 2b. A pipeline outside the repository names a shipped scenario by name, and the installed
+#     tree's copy is the one used (run.json records the resolved path).
+if(EXISTS "${plugin_dir}/pnlidar_io_simulator.so" AND PNLIDAR_DATADIR)
+  file(WRITE "${WORK_DIR}/by_name.yaml"
+       "schema: pnlidar.pipeline/v1\nstages:\n  - {name: source, type: sources.simulator, params: {scenario: tiny, frames: 2}}\n")
+  run("pnlidar run (a shipped scenario by name)" out
+      "${pnlidar}" run "${WORK_DIR}/by_name.yaml" --output "${WORK_DIR}/out-by-name" --quiet)
+  file(READ "${WORK_DIR}/out-by-name/run.json" run_json)
+  string(JSON scenario GET "${run_json}" stages 0 params scenario)
+  expect_under("the scenario named 'tiny' is the installed one" "${scenario}"
+               "${prefix}/${PNLIDAR_DATADIR}/pnlidar/pipelines/scenarios")
 endif()
 
 # 3. Build the example out of tree against the installed package, as its README says.

@@ -18,7 +18,6 @@ set_target_properties(pnlidar PROPERTIES
   INSTALL_RPATH "$ORIGIN/${_pnlidar_bin_to_lib}"
   EXPORT_NAME cli)
 install(TARGETS pnlidar EXPORT pnlidarTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-target_compile_definitions(pnlidar PRIVATE PNLIDAR_SOURCE_PIPELINES_DIR="${PROJECT_SOURCE_DIR}/pipelines")
 # Shipped pipelines and scenarios, so `pnlidar simulate tiny` works from an installed tree.
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/pipelines/" DESTINATION "${CMAKE_INSTALL_DATADIR}/pnlidar/pipelines")
 target_compile_definitions(pnlidar PRIVATE PNLIDAR_SOURCE_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")

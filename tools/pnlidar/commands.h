@@ -99,7 +99,5 @@ int view_run(const CommonOptions& common, const ViewOptions& options);
 std::string detect_format(const std::filesystem::path& input);
 // A string as a double-quoted YAML scalar, for the pipelines the commands write themselves.
 std::string yaml_quoted(const std::string& s);
-// Where shipped scenarios are looked for by name.
-std::vector<std::filesystem::path> shipped_scenario_dirs();
 
 }  // namespace pnlidar::cli

@@ -15,6 +15,7 @@
 #include "pnlidar/executor.h"
 #include "pnlidar/pipeline.h"
 #include "pnlidar/registry.h"
+#include "pnlidar/shipped_files.h"
 #include "pnlidar/types/point_cloud.h"
 #include "progress.h"
 
@@ -143,16 +144,8 @@ int run_conversion(const CommonOptions& common, const std::string& label, const 
 std::optional<fs::path> find_scenario(const std::string& arg) {
   fs::path p(arg);
   if (fs::exists(p)) return fs::absolute(p);
-  std::string file = p.extension() == ".yaml" ? arg : arg + ".yaml";
-  std::vector<std::string> names;
-  for (const fs::path& dir : shipped_scenario_dirs()) {
-    if (fs::exists(dir / file)) return dir / file;
-    std::error_code ec;
-    for (const auto& e : fs::directory_iterator(dir, ec))
-      if (e.path().extension() == ".yaml") names.push_back(e.path().stem().string());
-  }
-  std::sort(names.begin(), names.end());
-  names.erase(std::unique(names.begin(), names.end()), names.end());
+  if (auto shipped = find_shipped_file("scenarios", arg, ".yaml")) return shipped;
+  const std::vector<std::string> names = shipped_file_names("scenarios", ".yaml");
   std::string hint = did_you_mean(p.stem().string(), names);
   std::fprintf(stderr, "pnlidar simulate: no scenario file '%s'%s (shipped scenarios: %s)\n", arg.c_str(),
                hint.empty() ? "" : fmt::format("; did you mean '{}'?", hint).c_str(),
@@ -161,16 +154,6 @@ std::optional<fs::path> find_scenario(const std::string& arg) {
 }
 
 }  // namespace
-
-std::vector<fs::path> shipped_scenario_dirs() {
-  std::vector<fs::path> dirs;
-  // Installed: <prefix>/bin/pnlidar and <prefix>/share/pnlidar/pipelines/scenarios.
-  std::error_code ec;
-  fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) dirs.push_back(exe.parent_path().parent_path() / "share/pnlidar/pipelines/scenarios");
-  dirs.push_back(fs::path(PNLIDAR_SOURCE_PIPELINES_DIR) / "scenarios");  // the build tree's sources
-  return dirs;
-}
 
 int simulate(const CommonOptions& common, const SimulateOptions& o) {
   std::optional<fs::path> scenario = find_scenario(o.scenario);

@@ -60,6 +60,10 @@ class PNLIDAR_API ParamSpec {
   ParamSpec& choices(std::vector<std::string> allowed);
   // Lists only: the number of elements allowed.
   ParamSpec& length(std::size_t min, std::size_t max);
+  // Paths only: the value may also be the bare name of a file shipped with pnlidar in
+  // <pipelines>/<folder>/, `extension` optional (e.g. `scenario: tiny` for
+  // pipelines/scenarios/tiny.yaml). A file of that name beside the pipeline comes first.
+  ParamSpec& or_shipped(std::string folder, std::string extension);
 
   const std::string& name() const { return name_; }
   ParamType type() const { return type_; }
@@ -68,6 +72,8 @@ class PNLIDAR_API ParamSpec {
   const std::string& doc_text() const { return doc_; }
   const std::string& unit_text() const { return unit_; }
   const std::vector<std::string>& allowed() const { return choices_; }
+  const std::string& shipped_folder() const { return shipped_folder_; }
+  const std::string& shipped_extension() const { return shipped_extension_; }
   // A one-line statement of the constraints, e.g. "> 0", "in [0, 1]", "one of: fast, pcl".
   std::string constraint_text() const;
   // Checks a value already of the right type against the constraints; empty when fine.
@@ -83,6 +89,7 @@ class PNLIDAR_API ParamSpec {
   std::optional<ParamValue> default_;
   std::string doc_, unit_;
   std::vector<std::string> choices_;
+  std::string shipped_folder_, shipped_extension_;
 };
 
 // A stage instance's validated parameters: every declared parameter has a value (given or

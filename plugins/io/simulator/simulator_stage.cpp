@@ -47,7 +47,7 @@ class SimulatorSource : public Stage {
         .category(Category::Source);
     c.output<PointCloud>("cloud", "the scan, in the sensor frame");
     c.output<GroundTruth>("truth", "people and trolleys: boxes, visibility, per-point instance ids");
-    c.required_path("scenario").doc("scenario YAML file (see pipelines/scenarios/)");
+    c.required_path("scenario").or_shipped("scenarios", ".yaml").doc("scenario YAML file (see pipelines/scenarios/)");
     c.param<std::int64_t>("first_frame", 0).at_least(0).doc("first frame of the scenario to render");
     c.param<std::int64_t>("frames", 0).at_least(0).doc("frames to render (0: to the end of the scenario)");
     c.param("segments", std::vector<std::vector<std::int64_t>>{}).at_least(0)

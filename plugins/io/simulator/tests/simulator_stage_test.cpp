@@ -81,6 +81,20 @@ TEST(SimulatorStage, NamesTheScenarioParameterWhenTheFileIsMissing) {
   }
 }
 
+// `scenario: tiny` names a shipped scenario, as `pnlidar simulate tiny` does; a name with no
+// such file or shipped scenario is refused at validation with the shipped ones listed.
+TEST(SimulatorStage, TakesAShippedScenarioByName) {
+  testing::StageHarness by_name("type: sources.simulator\nparams: {scenario: tiny, frames: 3, seed: 3}\n");
+  testing::StageHarness by_path(tiny(", seed: 3"));
+  ASSERT_TRUE(by_name.run());
+  ASSERT_TRUE(by_path.run());
+  EXPECT_EQ(by_name.output<PointCloud>("cloud")->points.size(), by_path.output<PointCloud>("cloud")->points.size());
+  const std::string msg = testing::StageHarness::validate("type: sources.simulator\nparams: {scenario: tinny}\n").str();
+  EXPECT_NE(msg.find("params.scenario = tinny; no file"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("did you mean 'tiny'?"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("atrium_stationary"), std::string::npos) << msg;
+}
+
 std::string with_segments(const std::string& segments, const std::string& extra = "") {
   return "type: sources.simulator\nparams: {scenario: " + std::string(PNLIDAR_SCENARIO_DIR) +
          "/tiny.yaml, segments: " + segments + extra + "}\n";
