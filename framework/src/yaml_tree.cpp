@@ -49,6 +49,28 @@ std::string substitute(const std::string& in, const SourceLocation& where, Diagn
   return out;
 }
 
+// "${VAR}" or "${VAR:-default}" and nothing else. Such a scalar takes the type its value
+// reads as, quoted or not, so that a number can come from the environment in a flow map,
+// where a reference must be quoted: {z_min: "${Z:-1.5}"} is the number 1.5.
+bool is_one_reference(const std::string& s) {
+  return s.size() > 3 && s.starts_with("${") && s.find('}') == s.size() - 1 && s.find("${", 2) == std::string::npos;
+}
+
+// yaml-cpp reads `{z_min: ${Z}}` as a nested flow map and fails; the message says why.
+std::string reference_hint(const std::string& text, const YAML::Mark& m) {
+  if (m.line < 0) return {};
+  std::size_t begin = 0;
+  for (int line = 0; line < m.line && begin != std::string::npos; ++line) {
+    begin = text.find('\n', begin);
+    if (begin != std::string::npos) ++begin;
+  }
+  if (begin == std::string::npos) return {};
+  const std::string line = text.substr(begin, text.find('\n', begin) - begin);
+  if (line.find("${") == std::string::npos) return {};
+  return " (in a flow map or list `{...}`, `[...]`, quote a ${...} reference: \"${VAR:-1.5}\"; it still reads as a "
+         "number or a boolean when its value is one)";
+}
+
 struct Converter {
   std::string file;
   Diagnostics& diags;
@@ -65,7 +87,7 @@ struct Converter {
         break;
       case YAML::NodeType::Scalar:
         out.kind = ConfigNode::Kind::Scalar;
-        out.quoted = n.Tag() == "!";
+        out.quoted = n.Tag() == "!" && !(env && is_one_reference(n.Scalar()));
         out.scalar = env ? substitute(n.Scalar(), out.where, diags) : n.Scalar();
         break;
       case YAML::NodeType::Sequence:
@@ -103,7 +125,7 @@ ConfigNode parse_yaml(const std::string& text, const std::string& file_label, Di
     Converter c{file_label, diags, substitute_env};
     return c.convert(root);
   } catch (const YAML::Exception& e) {
-    diags.add(at(file_label, e.mark), "YAML syntax error: " + e.msg);
+    diags.add(at(file_label, e.mark), "YAML syntax error: " + e.msg + (substitute_env ? reference_hint(text, e.mark) : ""));
   }
   return {};
 }

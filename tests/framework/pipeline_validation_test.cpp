@@ -233,10 +233,30 @@ TEST(PipelineValidation, SubstitutesEnvironmentVariables) {
     params: {factor: "${PNLIDAR_TEST_FACTOR}", mode: "${PNLIDAR_TEST_UNSET_MODE:-add}"}
 )");
   ::unsetenv("PNLIDAR_TEST_FACTOR");
-  // The substituted text is checked like any other value, at the place it came from.
-  EXPECT_TRUE(has(d, "p.yaml:8:22: stage 's' (fixture.scale): params.factor = -4; expected a number"));
+  // The substituted text is checked like any other value, at the place it came from; a
+  // quoted reference alone reads as the number it gives.
+  EXPECT_TRUE(has(d, "p.yaml:8:22: stage 's' (fixture.scale): params.factor = -4; must be > 0"));
   Diagnostics unset = problems(std::string(kHeader) + "name: ${PNLIDAR_TEST_NOT_SET}\nstages: []\n");
   EXPECT_TRUE(has(unset, "p.yaml:2:7: environment variable 'PNLIDAR_TEST_NOT_SET' is not set"));
+}
+
+// The rule for ${...}: a scalar that is one reference and nothing else takes the type of the
+// value it gives, quoted (flow style) or not (block style); text around a reference makes a
+// string, as does a quoted scalar with no reference.
+TEST(PipelineValidation, AReferenceAloneTakesTheTypeOfItsValueInBothStyles) {
+  ::setenv("PNLIDAR_TEST_FACTOR", "1.5", 1);
+  const std::string stages = std::string(kHeader) + "stages:\n  - name: src\n    type: fixture.counter\n"
+                             "  - name: s\n    type: fixture.scale\n    inputs: {in: src.out}\n";
+  EXPECT_TRUE(problems(stages + "    params: {factor: \"${PNLIDAR_TEST_FACTOR}\"}\n").empty());
+  EXPECT_TRUE(problems(stages + "    params: {factor: \"${PNLIDAR_TEST_UNSET_FACTOR:-2.5}\"}\n").empty());
+  EXPECT_TRUE(problems(stages + "    params:\n      factor: ${PNLIDAR_TEST_FACTOR}\n").empty());
+  EXPECT_TRUE(has(problems(stages + "    params: {factor: \"x${PNLIDAR_TEST_FACTOR}\"}\n"),
+                  "params.factor = x1.5; expected a number"));
+  EXPECT_TRUE(has(problems(stages + "    params: {factor: \"1.5\"}\n"), "params.factor = 1.5; expected a number"));
+  // Unquoted in a flow map, YAML itself refuses it: the message says to quote it.
+  EXPECT_TRUE(has(problems(stages + "    params: {factor: ${PNLIDAR_TEST_FACTOR}}\n"),
+                  "quote a ${...} reference: \"${VAR:-1.5}\""));
+  ::unsetenv("PNLIDAR_TEST_FACTOR");
 }
 
 TEST(PipelineValidation, OverridesFromTheCommandLineAreCheckedWithTheirOwnLocation) {
