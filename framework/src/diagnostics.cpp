@@ -72,14 +72,18 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 }  // namespace
 
 std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates) {
+  // Close enough to be a typo: a third of the word, at least two edits allowed.
+  const std::size_t limit = std::max<std::size_t>(2, word.size() / 3);
   std::string best;
   std::size_t best_d = std::string::npos;
   for (const auto& c : candidates) {
+    // The distance is at least the difference in length: such a candidate cannot qualify,
+    // and a long word against every known name is quadratic for nothing.
+    const std::size_t length_gap = c.size() > word.size() ? c.size() - word.size() : word.size() - c.size();
+    if (length_gap > limit) continue;
     std::size_t d = edit_distance(word, c);
     if (d < best_d) best_d = d, best = c;
   }
-  // Close enough to be a typo: a third of the word, at least two edits allowed.
-  std::size_t limit = std::max<std::size_t>(2, word.size() / 3);
   if (best_d == std::string::npos || best_d > limit) {
     // A wrong family with the right name ("cluster.adaptive") is still worth suggesting.
     auto dot = word.find('.');
