@@ -1,6 +1,7 @@
 #include "pcd_header.h"
 
 #include <charconv>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -44,9 +45,18 @@ class HeaderParser {
            std::to_string(h_.fields.size()));
   }
 
+  // Each entry once: PCL acts on every line it reads (it allocates what each POINTS line
+  // says), so a second POINTS or FIELDS would be read by PCL other than checked here.
+  void once(const std::string& key) {
+    const std::string entry = key == "COLUMNS" ? "FIELDS" : key;
+    const auto [it, first] = first_line_.emplace(entry, line_);
+    if (!first) fail(entry + " appears twice (first at line " + std::to_string(it->second) + ")");
+  }
+
   void line(const std::vector<std::string>& w) {
     const std::string& key = w[0];
     if (key == "VERSION") return;
+    once(key);
     if (key == "FIELDS" || key == "COLUMNS") {
       if (w.size() < 2) fail("FIELDS names no field");
       h_.fields.clear();
@@ -146,6 +156,7 @@ class HeaderParser {
  private:
   const std::string& file_;
   int line_ = 0;
+  std::map<std::string, int> first_line_;  // entry -> line it was first given on
   PcdHeader h_;
   bool have_size_ = false, have_type_ = false, have_width_ = false, have_height_ = false,
        have_points_ = false;

@@ -149,6 +149,20 @@ void check_binary_size(std::istream& in, const PcdHeader& header, const std::str
                              " bytes need more: the file is truncated or corrupt");
 }
 
+// PCL allocates POINTS points before it reads an ascii body, so the claim is checked against
+// the file first: a point is a line of its values, each at least one character and a space
+// or the line's end.
+void check_ascii_size(std::istream& in, const PcdHeader& header, const std::string& name) {
+  std::uint64_t values = 0;
+  for (const PcdField& f : header.fields) values += std::uint64_t(f.count);
+  const std::uint64_t left = bytes_left(in);
+  if (values != 0 && header.points > left / (2 * values))
+    throw std::runtime_error(name + ": the ascii body holds " + std::to_string(left) + " bytes; the header's " +
+                             std::to_string(header.points) + " points of " + std::to_string(values) +
+                             " values need at least " + std::to_string(2 * values) +
+                             " bytes each: the file is truncated or corrupt");
+}
+
 // A binary_compressed body starts with its compressed and uncompressed sizes. PCL allocates
 // what the second one claims before it checks anything (a corrupt file asked for 3.9 GB, found
 // by fuzzing), so both are checked first: the uncompressed size is what the header's points
@@ -177,6 +191,7 @@ Scan read_pcd(const std::filesystem::path& file) {
   if (!in) throw std::runtime_error(name + ": cannot open the file");
   const PcdHeader header = parse_pcd_header(in, name);
   check_no_header_after_data(in, name, header.data_line);
+  if (header.data == "ascii") check_ascii_size(in, header, name);
   if (header.data == "binary") check_binary_size(in, header, name);
   if (header.data == "binary_compressed") check_compressed_sizes(in, header, name);
   in.close();

@@ -69,6 +69,20 @@ TEST(PcdHeader, RejectsAnUnknownEntryAtItsLine) {
   EXPECT_THAT(error_of(bad), HasSubstr("scan.pcd:7: unknown header entry 'WIDHT'"));
 }
 
+// Found by fuzzing: PCL acts on every header line it reads, and allocated 19.5 GB for a
+// second POINTS line that the last-one-wins reading here never checked.
+TEST(PcdHeader, RejectsAnEntryGivenTwice) {
+  std::string points = kGood;
+  points.replace(points.find("DATA binary"), 11, "POINTS 888888840\nDATA binary");
+  EXPECT_THAT(error_of(points), HasSubstr("scan.pcd:11: POINTS appears twice (first at line 10)"));
+  std::string columns = kGood;
+  columns.replace(columns.find("SIZE"), 4, "COLUMNS x y z intensity ring\nSIZE");
+  EXPECT_THAT(error_of(columns), HasSubstr("scan.pcd:4: FIELDS appears twice (first at line 3)"));
+  std::string versions = kGood;
+  versions.replace(versions.find("FIELDS"), 6, "VERSION .7\nFIELDS");
+  EXPECT_THAT(error_of(versions), HasSubstr("(no error)"));
+}
+
 TEST(PcdHeader, RejectsPointsThatDisagreeWithWidthTimesHeight) {
   std::string bad = kGood;
   bad.replace(bad.find("POINTS 6"), 8, "POINTS 7");

@@ -183,8 +183,14 @@ TEST(PcdReadWrite, AFileOfNoPointsIsAnEmptyScan) {
 
 TEST(PcdReadWrite, ReportsAnAsciiFileWithTooFewPoints) {
   ScratchDir dir;
-  const auto file = dir.write("few.pcd", ascii_header("x y z", "4 4 4", "F F F", 3) + "1 2 3\n4 5 6\n");
+  const auto file = dir.write("few.pcd", ascii_header("x y z", "4 4 4", "F F F", 3) + "1.0 2.0 3.0\n4.0 5.0 6.0\n");
   EXPECT_THAT(error_of(file), HasSubstr("few.pcd: the point data does not match the header"));
+  // A claim the file cannot hold is refused before PCL allocates it.
+  const auto huge = dir.write("huge.pcd", ascii_header("x y z", "4 4 4", "F F F", 2000000000) + "1 2 3\n");
+  EXPECT_THAT(error_of(huge), HasSubstr("huge.pcd: the ascii body holds 6 bytes; the header's 2000000000 points of 3 "
+                                        "values need at least 6 bytes each"));
+  const auto exact = dir.write("exact.pcd", ascii_header("x y z", "4 4 4", "F F F", 2) + "1 2 3\n4 5 6\n");
+  EXPECT_EQ(read_pcd(exact).points.size(), 2u);
 }
 
 TEST(PcdReadWrite, ReportsAWrongHeaderWithFileAndLine) {
