@@ -246,226 +246,271 @@ void run_validate_hook(ValidatedStage& vs, Diagnostics& d) {
 
 }  // namespace
 
-ValidatedPipeline validate_pipeline(PipelineSpec spec, const StageRegistry& registry, Diagnostics& d) {
-  ValidatedPipeline vp;
-  std::vector<std::string> known_types = registry.type_names();
-  std::map<std::string, std::size_t> names;
+namespace {
 
-  std::vector<ValidatedStage> stages;
-  for (const auto& st : spec.stages) {
-    StageScope scope{d, st};
-    if (auto [it, fresh] = names.emplace(st.name, stages.size()); !fresh) {
-      scope.error(st.where, fmt::format("a stage named '{}' already exists (at {})", st.name,
-                                        spec.stages[it->second].where.str()));
-    }
-    ValidatedStage vs;
-    vs.config = st;
-    vs.info = registry.find(st.type);
-    if (!vs.info) {
-      if (st.type.empty()) continue;
-      std::string hint = did_you_mean(st.type, known_types);
-      std::string msg = fmt::format("unknown stage type '{}'", st.type);
-      if (!hint.empty()) msg += fmt::format("; did you mean '{}'?", hint);
-      else if (!known_types.empty())
-        msg += " (run 'pnlidar plugins' to list the stage types; check the plugin search path)";
-      if (!registry.load_errors().empty())
-        msg += fmt::format(" [{} plugin problem(s) reported above]", registry.load_errors().size());
-      // Keep the stage with a null type so that wiring errors elsewhere still show.
-      StageConfig copy = st;
-      copy.type.clear();
-      d.add(Diagnostic{st.type_where.known() ? st.type_where : st.where, st.name, {}, msg});
-      stages.push_back(ValidatedStage{nullptr, st, {}, {}, {}, {}});
-      continue;
-    }
-    // A stage whose own parameters were refused gets no cross-parameter check: its parameters
-    // are incomplete, and the check would only report the one already refused as missing.
-    const std::size_t before = d.size();
-    validate_params(vs, spec, d);
-    if (d.size() == before) run_validate_hook(vs, d);
-    stages.push_back(std::move(vs));
+std::vector<std::string> names_of(const std::deque<PortSpec>& ports) {
+  std::vector<std::string> names;
+  for (const auto& p : ports) names.push_back(p.name);
+  return names;
+}
+
+// Wires naming a port the stage type does not have ("output" or "input").
+void report_unknown_ports(const StageScope& scope, const std::vector<Wire>& wires, const std::deque<PortSpec>& ports,
+                          const char* kind) {
+  const std::vector<std::string> names = names_of(ports);
+  for (const auto& w : wires) {
+    if (std::any_of(ports.begin(), ports.end(), [&](const PortSpec& p) { return p.name == w.port; })) continue;
+    const std::string hint = did_you_mean(w.port, names);
+    scope.error(w.where, fmt::format("'{}' has no {} '{}'{}", scope.st.type, kind, w.port,
+                                     hint.empty() ? fmt::format(" ({}s: {})", kind,
+                                                                names.empty() ? "none" : fmt::format("{}", fmt::join(names, ", ")))
+                                                  : fmt::format("; did you mean '{}'?", hint)));
+  }
+}
+
+// The phases of validation, in order: stages and their parameters, the streams their outputs
+// make, the inputs bound to them, the shared resources, and the schedule. Every phase reports
+// all it finds, so that one run shows every error of the file.
+class PipelineValidator {
+ public:
+  PipelineValidator(PipelineSpec spec, const StageRegistry& registry, Diagnostics& d)
+      : spec_(std::move(spec)), registry_(registry), d_(d) {}
+
+  ValidatedPipeline run() && {
+    check_stages();
+    add_graph_inputs();
+    bind_outputs();
+    bind_inputs();
+    bind_resources();
+    schedule();
+    vp_.spec = std::move(spec_);
+    return std::move(vp_);
   }
 
-  // Streams: graph inputs, then every output in file order.
-  std::map<std::string, int> stream_index;
-  auto add_stream = [&](StreamInfo info) {
-    int idx = int(vp.streams.size());
-    stream_index.emplace(info.name, idx);
-    vp.streams.push_back(std::move(info));
+ private:
+  void check_stages() {
+    const std::vector<std::string> known_types = registry_.type_names();
+    std::map<std::string, std::size_t> names;
+    for (const auto& st : spec_.stages) {
+      StageScope scope{d_, st};
+      if (auto [it, fresh] = names.emplace(st.name, stages_.size()); !fresh)
+        scope.error(st.where, fmt::format("a stage named '{}' already exists (at {})", st.name,
+                                          spec_.stages[it->second].where.str()));
+      ValidatedStage vs;
+      vs.config = st;
+      vs.info = registry_.find(st.type);
+      if (!vs.info) {
+        if (st.type.empty()) continue;
+        report_unknown_type(st, known_types);
+        // Kept with a null type so that wiring errors elsewhere still show.
+        stages_.push_back(ValidatedStage{nullptr, st, {}, {}, {}, {}});
+        continue;
+      }
+      // A stage whose own parameters were refused gets no cross-parameter check: its parameters
+      // are incomplete, and the check would only report the one already refused as missing.
+      const std::size_t before = d_.size();
+      validate_params(vs, spec_, d_);
+      if (d_.size() == before) run_validate_hook(vs, d_);
+      stages_.push_back(std::move(vs));
+    }
+  }
+
+  void report_unknown_type(const StageConfig& st, const std::vector<std::string>& known_types) {
+    const std::string hint = did_you_mean(st.type, known_types);
+    std::string msg = fmt::format("unknown stage type '{}'", st.type);
+    if (!hint.empty()) msg += fmt::format("; did you mean '{}'?", hint);
+    else if (!known_types.empty())
+      msg += " (run 'pnlidar plugins' to list the stage types; check the plugin search path)";
+    if (!registry_.load_errors().empty())
+      msg += fmt::format(" [{} plugin problem(s) reported above]", registry_.load_errors().size());
+    d_.add(Diagnostic{st.type_where.known() ? st.type_where : st.where, st.name, {}, msg});
+  }
+
+  int add_stream(StreamInfo info, const SourceLocation& where) {
+    const int idx = int(vp_.streams.size());
+    stream_index_.emplace(info.name, idx);
+    vp_.streams.push_back(std::move(info));
+    produced_at_[idx] = where;
     return idx;
-  };
-  std::map<int, SourceLocation> produced_at;
-  for (const auto& w : spec.graph_inputs) {
-    if (stream_index.count(w.stream)) {
-      d.add(w.where, fmt::format("graph input '{}' is listed twice", w.stream));
-      continue;
-    }
-    int idx = add_stream(StreamInfo{w.stream, std::string(kAnyPayload), -1, {}});
-    produced_at[idx] = w.where;
-    vp.graph_inputs.push_back(idx);
   }
-  for (std::size_t si = 0; si < stages.size(); ++si) {
-    ValidatedStage& vs = stages[si];
-    if (!vs.info) continue;
-    const StageConfig& st = vs.config;
-    StageScope scope{d, st};
-    const Contract& c = vs.info->contract;
-    std::vector<std::string> port_names;
-    for (const auto& p : c.outputs()) port_names.push_back(p.name);
-    for (const auto& w : st.outputs)
-      if (!c.find_output(w.port)) {
-        std::string hint = did_you_mean(w.port, port_names);
-        scope.error(w.where, fmt::format("'{}' has no output '{}'{}", st.type, w.port,
-                                         hint.empty() ? fmt::format(" (outputs: {})", port_names.empty() ? "none" : fmt::format("{}", fmt::join(port_names, ", ")))
-                                                      : fmt::format("; did you mean '{}'?", hint)));
-      }
-    for (const auto& port : c.outputs()) {
-      std::string stream = st.name + "." + port.name;
-      SourceLocation at = st.where;
-      for (const auto& w : st.outputs)
-        if (w.port == port.name) stream = w.stream, at = w.where;
-      if (auto it = stream_index.find(stream); it != stream_index.end()) {
-        const StreamInfo& first = vp.streams[std::size_t(it->second)];
-        std::string by = first.producer < 0 ? "the graph's inputs"
-                                            : fmt::format("stage '{}' (output '{}', at {})",
-                                                          stages[std::size_t(first.producer)].config.name,
-                                                          first.producer_port, produced_at[it->second].str());
-        scope.error(at, fmt::format("stream '{}' has two producers: output '{}' here and {}", stream, port.name, by));
-        vs.output_streams.push_back(it->second);
+
+  void add_graph_inputs() {
+    for (const auto& w : spec_.graph_inputs) {
+      if (stream_index_.count(w.stream)) {
+        d_.add(w.where, fmt::format("graph input '{}' is listed twice", w.stream));
         continue;
       }
-      int idx = add_stream(StreamInfo{stream, port.type, int(si), port.name});
-      produced_at[idx] = at;
-      vs.output_streams.push_back(idx);
+      vp_.graph_inputs.push_back(add_stream(StreamInfo{w.stream, std::string(kAnyPayload), -1, {}}, w.where));
     }
   }
 
-  // Inputs: each bound to an existing stream of a matching type.
-  std::vector<std::string> stream_names;
-  for (const auto& s : vp.streams) stream_names.push_back(s.name);
-  std::vector<std::set<int>> deps(stages.size());
-  for (std::size_t si = 0; si < stages.size(); ++si) {
-    ValidatedStage& vs = stages[si];
-    if (!vs.info) continue;
-    const StageConfig& st = vs.config;
-    StageScope scope{d, st};
-    const Contract& c = vs.info->contract;
-    std::vector<std::string> port_names;
-    for (const auto& p : c.inputs()) port_names.push_back(p.name);
-    for (const auto& w : st.inputs)
-      if (!c.find_input(w.port)) {
-        std::string hint = did_you_mean(w.port, port_names);
-        scope.error(w.where, fmt::format("'{}' has no input '{}'{}", st.type, w.port,
-                                         hint.empty() ? fmt::format(" (inputs: {})", port_names.empty() ? "none" : fmt::format("{}", fmt::join(port_names, ", ")))
-                                                      : fmt::format("; did you mean '{}'?", hint)));
+  // Every output makes a stream, in file order: the wired name, else <stage>.<port>.
+  void bind_outputs() {
+    for (std::size_t si = 0; si < stages_.size(); ++si) {
+      ValidatedStage& vs = stages_[si];
+      if (!vs.info) continue;
+      const StageConfig& st = vs.config;
+      StageScope scope{d_, st};
+      report_unknown_ports(scope, st.outputs, vs.info->contract.outputs(), "output");
+      for (const auto& port : vs.info->contract.outputs()) {
+        std::string stream = st.name + "." + port.name;
+        SourceLocation at = st.where;
+        for (const auto& w : st.outputs)
+          if (w.port == port.name) stream = w.stream, at = w.where;
+        if (auto it = stream_index_.find(stream); it != stream_index_.end()) {
+          scope.error(at, fmt::format("stream '{}' has two producers: output '{}' here and {}", stream, port.name,
+                                      first_producer(it->second)));
+          vs.output_streams.push_back(it->second);
+          continue;
+        }
+        vs.output_streams.push_back(add_stream(StreamInfo{stream, port.type, int(si), port.name}, at));
       }
-    for (const auto& port : c.inputs()) {
-      const Wire* wire = nullptr;
-      for (const auto& w : st.inputs)
-        if (w.port == port.name) wire = &w;
-      if (!wire) {
-        if (!port.optional)
-          scope.error(st.where, fmt::format("input '{}' ({}) is not connected; add inputs: {{{}: <stream>}}",
-                                            port.name, port.type, port.name));
-        vs.input_streams.push_back(-1);
-        continue;
-      }
-      auto it = stream_index.find(wire->stream);
-      if (it == stream_index.end()) {
-        std::string hint = did_you_mean(wire->stream, stream_names);
-        scope.error(wire->where, fmt::format("input '{}' reads stream '{}', which no stage produces{}", port.name,
-                                             wire->stream,
-                                             hint.empty() ? "" : fmt::format("; did you mean '{}'?", hint)));
-        vs.input_streams.push_back(-1);
-        continue;
-      }
-      StreamInfo& s = vp.streams[std::size_t(it->second)];
-      if (s.producer < 0 && s.type == kAnyPayload && port.type != kAnyPayload) s.type = port.type;
-      if (port.type != kAnyPayload && s.type != kAnyPayload && s.type != port.type) {
-        std::string from = s.producer < 0 ? "a graph input"
-                                          : fmt::format("output '{}' of stage '{}'", s.producer_port,
-                                                        stages[std::size_t(s.producer)].config.name);
-        scope.error(wire->where, fmt::format("input '{}' expects {} but stream '{}' carries {} (from {})", port.name,
-                                             port.type, s.name, s.type, from));
-      }
-      if (s.producer >= 0) deps[si].insert(s.producer);
-      vs.input_streams.push_back(it->second);
     }
+  }
+
+  std::string first_producer(int stream) {
+    const StreamInfo& first = vp_.streams[std::size_t(stream)];
+    if (first.producer < 0) return "the graph's inputs";
+    return fmt::format("stage '{}' (output '{}', at {})", stages_[std::size_t(first.producer)].config.name,
+                       first.producer_port, produced_at_[stream].str());
+  }
+
+  // Each input bound to an existing stream of a matching type; the bindings are the graph's edges.
+  void bind_inputs() {
+    std::vector<std::string> stream_names;
+    for (const auto& s : vp_.streams) stream_names.push_back(s.name);
+    deps_.assign(stages_.size(), {});
+    for (std::size_t si = 0; si < stages_.size(); ++si) {
+      ValidatedStage& vs = stages_[si];
+      if (!vs.info) continue;
+      StageScope scope{d_, vs.config};
+      report_unknown_ports(scope, vs.config.inputs, vs.info->contract.inputs(), "input");
+      for (const auto& port : vs.info->contract.inputs())
+        vs.input_streams.push_back(bind_input(si, port, scope, stream_names));
+    }
+  }
+
+  int bind_input(std::size_t si, const PortSpec& port, const StageScope& scope,
+                 const std::vector<std::string>& stream_names) {
+    const Wire* wire = nullptr;
+    for (const auto& w : scope.st.inputs)
+      if (w.port == port.name) wire = &w;
+    if (!wire) {
+      if (!port.optional)
+        scope.error(scope.st.where, fmt::format("input '{}' ({}) is not connected; add inputs: {{{}: <stream>}}",
+                                                port.name, port.type, port.name));
+      return -1;
+    }
+    auto it = stream_index_.find(wire->stream);
+    if (it == stream_index_.end()) {
+      const std::string hint = did_you_mean(wire->stream, stream_names);
+      scope.error(wire->where, fmt::format("input '{}' reads stream '{}', which no stage produces{}", port.name,
+                                           wire->stream, hint.empty() ? "" : fmt::format("; did you mean '{}'?", hint)));
+      return -1;
+    }
+    StreamInfo& s = vp_.streams[std::size_t(it->second)];
+    if (s.producer < 0 && s.type == kAnyPayload && port.type != kAnyPayload) s.type = port.type;
+    if (port.type != kAnyPayload && s.type != kAnyPayload && s.type != port.type) {
+      const std::string from = s.producer < 0 ? "a graph input"
+                                              : fmt::format("output '{}' of stage '{}'", s.producer_port,
+                                                            stages_[std::size_t(s.producer)].config.name);
+      scope.error(wire->where, fmt::format("input '{}' expects {} but stream '{}' carries {} (from {})", port.name,
+                                           port.type, s.name, s.type, from));
+    }
+    if (s.producer >= 0) deps_[si].insert(s.producer);
+    return it->second;
   }
 
   // Resources: one pipeline-wide name per binding, one type, at most one publisher.
-  std::map<std::string, int> resource_index;
-  std::map<int, std::string> publisher;
-  for (auto& vs : stages) {
-    if (!vs.info) continue;
-    StageScope scope{d, vs.config};
-    const Contract& c = vs.info->contract;
-    for (const auto& w : vs.config.resources)
-      if (!c.find_resource(w.port)) scope.error(w.where, fmt::format("'{}' declares no resource '{}'", vs.config.type, w.port));
-    for (const auto& r : c.resources()) {
-      std::string bound = r.name;
-      SourceLocation at = vs.config.where;
+  void bind_resources() {
+    std::map<std::string, int> resource_index;
+    std::map<int, std::string> publisher;
+    for (auto& vs : stages_) {
+      if (!vs.info) continue;
+      StageScope scope{d_, vs.config};
+      const Contract& c = vs.info->contract;
       for (const auto& w : vs.config.resources)
-        if (w.port == r.name) bound = w.stream, at = w.where;
-      auto [it, fresh] = resource_index.emplace(bound, int(vp.resources.size()));
-      if (fresh) vp.resources.push_back(ResourceInfo{bound, r.type});
-      const ResourceInfo& info = vp.resources[std::size_t(it->second)];
-      if (info.type != r.type)
-        scope.error(at, fmt::format("resource '{}' is {} here but {} elsewhere", bound, r.type, info.type));
-      if (r.publishes) {
-        if (auto p = publisher.find(it->second); p != publisher.end())
-          scope.error(at, fmt::format("resource '{}' already has a publisher: stage '{}'", bound, p->second));
-        else publisher[it->second] = vs.config.name;
+        if (!c.find_resource(w.port)) scope.error(w.where, fmt::format("'{}' declares no resource '{}'", vs.config.type, w.port));
+      for (const auto& r : c.resources()) {
+        std::string bound = r.name;
+        SourceLocation at = vs.config.where;
+        for (const auto& w : vs.config.resources)
+          if (w.port == r.name) bound = w.stream, at = w.where;
+        auto [it, fresh] = resource_index.emplace(bound, int(vp_.resources.size()));
+        if (fresh) vp_.resources.push_back(ResourceInfo{bound, r.type});
+        const ResourceInfo& info = vp_.resources[std::size_t(it->second)];
+        if (info.type != r.type)
+          scope.error(at, fmt::format("resource '{}' is {} here but {} elsewhere", bound, r.type, info.type));
+        if (r.publishes) {
+          if (auto p = publisher.find(it->second); p != publisher.end())
+            scope.error(at, fmt::format("resource '{}' already has a publisher: stage '{}'", bound, p->second));
+          else publisher[it->second] = vs.config.name;
+        }
+        vs.resources.push_back(it->second);
       }
-      vs.resources.push_back(it->second);
     }
   }
 
-  // Schedule: Kahn's algorithm, always taking the earliest stage in file order that is ready.
-  std::vector<int> order;
-  std::vector<bool> placed(stages.size(), false);
-  for (bool progress = true; progress;) {
-    progress = false;
-    for (std::size_t si = 0; si < stages.size(); ++si) {
-      if (placed[si]) continue;
-      bool ready = std::all_of(deps[si].begin(), deps[si].end(), [&](int p) { return placed[std::size_t(p)]; });
-      if (!ready) continue;
-      placed[si] = true;
-      order.push_back(int(si));
-      progress = true;
-      break;
+  // Kahn's algorithm, always taking the earliest stage in file order that is ready; then the
+  // streams' producers are renumbered to schedule positions.
+  void schedule() {
+    std::vector<int> order;
+    std::vector<bool> placed(stages_.size(), false);
+    for (bool progress = true; progress;) {
+      progress = false;
+      for (std::size_t si = 0; si < stages_.size(); ++si) {
+        if (placed[si]) continue;
+        if (!std::all_of(deps_[si].begin(), deps_[si].end(), [&](int p) { return placed[std::size_t(p)]; })) continue;
+        placed[si] = true;
+        order.push_back(int(si));
+        progress = true;
+        break;
+      }
     }
+    if (order.size() != stages_.size()) report_cycle(placed);
+    std::vector<int> position(stages_.size(), -1);
+    for (std::size_t i = 0; i < order.size(); ++i) position[std::size_t(order[i])] = int(i);
+    for (auto& s : vp_.streams)
+      if (s.producer >= 0) s.producer = position[std::size_t(s.producer)];
+    for (int i : order) vp_.stages.push_back(std::move(stages_[std::size_t(i)]));
   }
-  if (order.size() != stages.size()) {
-    // Walk back along dependencies from an unplaced stage until one repeats: that is a cycle.
+
+  // Walks back along dependencies from an unplaced stage until one repeats: that is a cycle.
+  void report_cycle(const std::vector<bool>& placed) {
     std::size_t start = 0;
     while (placed[start]) ++start;
     std::vector<std::size_t> path{start};
-    std::size_t cur = start;
-    for (;;) {
+    for (std::size_t cur = start;;) {
       std::size_t next = 0;
-      for (int p : deps[cur])
+      for (int p : deps_[cur])
         if (!placed[std::size_t(p)]) next = std::size_t(p);
-      auto seen = std::find(path.begin(), path.end(), next);
-      if (seen != path.end()) {
+      if (auto seen = std::find(path.begin(), path.end(), next); seen != path.end()) {
         std::vector<std::string> cycle;
-        for (auto it = path.end(); it != seen;) cycle.push_back(stages[*--it].config.name);
+        for (auto it = path.end(); it != seen;) cycle.push_back(stages_[*--it].config.name);
         cycle.push_back(cycle.front());  // data flows producer -> consumer, back to the start
-        d.add(Diagnostic{stages[next].config.where, stages[next].config.name, stages[next].config.type,
-                         fmt::format("the stream graph has a cycle: {}", fmt::join(cycle, " -> "))});
-        break;
+        const StageConfig& at = stages_[next].config;
+        d_.add(Diagnostic{at.where, at.name, at.type, fmt::format("the stream graph has a cycle: {}", fmt::join(cycle, " -> "))});
+        return;
       }
       path.push_back(next);
       cur = next;
     }
   }
-  // Remap producer indices to schedule positions.
-  std::vector<int> position(stages.size(), -1);
-  for (std::size_t i = 0; i < order.size(); ++i) position[std::size_t(order[i])] = int(i);
-  for (auto& s : vp.streams)
-    if (s.producer >= 0) s.producer = position[std::size_t(s.producer)];
-  for (int i : order) vp.stages.push_back(std::move(stages[std::size_t(i)]));
-  vp.spec = std::move(spec);
-  return vp;
+
+  PipelineSpec spec_;
+  const StageRegistry& registry_;
+  Diagnostics& d_;
+  ValidatedPipeline vp_;
+  std::vector<ValidatedStage> stages_;  // in file order, until scheduled
+  std::map<std::string, int> stream_index_;
+  std::map<int, SourceLocation> produced_at_;
+  std::vector<std::set<int>> deps_;  // per stage, the stages whose streams it reads
+};
+
+}  // namespace
+
+ValidatedPipeline validate_pipeline(PipelineSpec spec, const StageRegistry& registry, Diagnostics& d) {
+  return PipelineValidator(std::move(spec), registry, d).run();
 }
 
 namespace {
