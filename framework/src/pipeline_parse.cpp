@@ -188,6 +188,113 @@ void add_own_stages(PipelineSpec& spec, std::vector<StageConfig> own, Diagnostic
   }
 }
 
+void check_schema(const ConfigNode& root, const SourceLocation& top, Diagnostics& d) {
+  const ConfigNode* schema = root.find("schema");
+  if (!schema) d.add(top, fmt::format("missing 'schema: {}'", kPipelineSchema));
+  else if (!schema->is_scalar() || schema->scalar != kPipelineSchema)
+    d.add(schema->where, fmt::format("unsupported schema '{}'; this framework reads '{}'", schema->scalar,
+                                     kPipelineSchema));
+}
+
+void read_execution(const ConfigNode& v, PipelineSpec& spec, Diagnostics& d) {
+  if (!v.is_map()) {
+    d.add(v.where, "'execution' must be a mapping (deterministic, workers, on_error)");
+    return;
+  }
+  for (std::size_t j = 0; j < v.entries.size(); ++j) {
+    const auto& [ek, ev] = v.entries[j];
+    if (ek == "deterministic") {
+      if (!ev.is_scalar() || !parse_bool(ev.scalar, spec.deterministic))
+        d.add(ev.where, "execution.deterministic must be true or false");
+    } else if (ek == "workers") {
+      std::uint64_t w = 0;
+      if (!parse_u64(ev, w) || w < 1 || w > 64) d.add(ev.where, "execution.workers must be in [1, 64]");
+      else spec.workers = int(w);
+    } else if (ek == "on_error") {
+      if (ev.is_scalar() && ev.scalar == "fail") spec.on_error = PipelineSpec::OnError::Fail;
+      else if (ev.is_scalar() && ev.scalar == "skip_frame") spec.on_error = PipelineSpec::OnError::SkipFrame;
+      else d.add(ev.where, "execution.on_error must be fail or skip_frame");
+    } else {
+      unknown_key(d, v.key_where[j], ek, kExecutionKeys, "'execution'");
+    }
+  }
+}
+
+void read_plugin_paths(const ConfigNode& v, const fs::path& dir, PipelineSpec& spec, Diagnostics& d) {
+  if (!v.is_sequence()) {
+    d.add(v.where, "'plugin_paths' must be a list of folders or plugin files");
+    return;
+  }
+  for (const auto& item : v.items) {
+    if (!item.is_scalar()) {
+      d.add(item.where, "plugin_paths entries must be paths");
+      continue;
+    }
+    fs::path p(item.scalar);
+    spec.plugin_paths.emplace_back(p.is_absolute() ? p : dir / p, item.where);
+  }
+}
+
+void read_graph_inputs(const ConfigNode& v, PipelineSpec& spec, Diagnostics& d) {
+  if (!v.is_sequence()) {
+    d.add(v.where, "'inputs' must be a list of stream names fed from outside");
+    return;
+  }
+  for (const auto& item : v.items) {
+    if (item.is_scalar() && !item.scalar.empty()) spec.graph_inputs.push_back(Wire{"", item.scalar, item.where});
+    else d.add(item.where, "'inputs' entries must be stream names");
+  }
+}
+
+void read_stage_list(const ConfigNode& v, std::vector<StageConfig>& stages, Diagnostics& d) {
+  if (!v.is_sequence()) {
+    d.add(v.where, "'stages' must be a list");
+    return;
+  }
+  for (std::size_t s = 0; s < v.items.size(); ++s) stages.push_back(read_stage_config(v.items[s], s, d));
+}
+
+// What a file's own top-level keys say; `extends` and its base were read before.
+struct OwnEntries {
+  std::vector<StageConfig> stages;
+  const ConfigNode* sets = nullptr;  // the `set:` list, applied after the stages are merged
+};
+
+OwnEntries read_top_level(const ConfigNode& root, const fs::path& dir, bool extends, PipelineSpec& spec, Diagnostics& d) {
+  OwnEntries own;
+  for (std::size_t i = 0; i < root.entries.size(); ++i) {
+    const auto& [key, v] = root.entries[i];
+    const SourceLocation& kw = root.key_where[i];
+    if (key == "schema" || key == "extends") continue;
+    if (key == "set") {
+      if (!v.is_sequence()) d.add(v.where, "'set' must be a list of <stage>.<param>=<value> entries");
+      else if (!extends) d.add(kw, "'set' changes the pipeline named by 'extends', and there is none");
+      else own.sets = &v;
+    } else if (key == "name") {
+      spec.name = v.scalar;
+    } else if (key == "description") {
+      spec.description = v.scalar;
+    } else if (key == "seed") {
+      if (!parse_u64(v, spec.seed)) d.add(v.where, "seed must be a non-negative integer");
+    } else if (key == "frames") {
+      std::uint64_t f = 0;
+      if (!parse_u64(v, f)) d.add(v.where, "frames must be a non-negative integer");
+      else spec.frames = f;
+    } else if (key == "execution") {
+      read_execution(v, spec, d);
+    } else if (key == "plugin_paths") {
+      read_plugin_paths(v, dir, spec, d);
+    } else if (key == "inputs") {
+      read_graph_inputs(v, spec, d);
+    } else if (key == "stages") {
+      read_stage_list(v, own.stages, d);
+    } else {
+      unknown_key(d, kw, key, kTopKeys, "the pipeline");
+    }
+  }
+  return own;
+}
+
 PipelineSpec parse_pipeline_text_at(const std::string& text, const std::string& file_label, const fs::path& dir,
                                     Diagnostics& d, int depth) {
   PipelineSpec spec;
@@ -201,95 +308,17 @@ PipelineSpec parse_pipeline_text_at(const std::string& text, const std::string& 
     d.add(top, "a pipeline must be a mapping with 'schema' and 'stages'");
     return spec;
   }
-  const ConfigNode* schema = root.find("schema");
-  if (!schema) d.add(top, fmt::format("missing 'schema: {}'", kPipelineSchema));
-  else if (!schema->is_scalar() || schema->scalar != kPipelineSchema)
-    d.add(schema->where, fmt::format("unsupported schema '{}'; this framework reads '{}'", schema->scalar,
-                                     kPipelineSchema));
+  check_schema(root, top, d);
   read_base(root, spec, d, depth);
   const bool extends = root.find("extends") != nullptr;
-  std::vector<StageConfig> own_stages;
-  const ConfigNode* own_sets = nullptr;
-
-  for (std::size_t i = 0; i < root.entries.size(); ++i) {
-    const auto& [key, v] = root.entries[i];
-    const SourceLocation& kw = root.key_where[i];
-    if (key == "schema" || key == "extends") continue;
-    if (key == "set") {
-      if (!v.is_sequence()) d.add(v.where, "'set' must be a list of <stage>.<param>=<value> entries");
-      else if (!extends) d.add(kw, "'set' changes the pipeline named by 'extends', and there is none");
-      else own_sets = &v;
-      continue;
-    }
-    if (key == "name") spec.name = v.scalar;
-    else if (key == "description") spec.description = v.scalar;
-    else if (key == "seed") {
-      if (!parse_u64(v, spec.seed)) d.add(v.where, "seed must be a non-negative integer");
-    } else if (key == "frames") {
-      std::uint64_t f = 0;
-      if (!parse_u64(v, f)) d.add(v.where, "frames must be a non-negative integer");
-      else spec.frames = f;
-    } else if (key == "execution") {
-      if (!v.is_map()) {
-        d.add(v.where, "'execution' must be a mapping (deterministic, workers, on_error)");
-        continue;
-      }
-      for (std::size_t j = 0; j < v.entries.size(); ++j) {
-        const auto& [ek, ev] = v.entries[j];
-        if (ek == "deterministic") {
-          if (!ev.is_scalar() || !parse_bool(ev.scalar, spec.deterministic))
-            d.add(ev.where, "execution.deterministic must be true or false");
-        } else if (ek == "workers") {
-          std::uint64_t w = 0;
-          if (!parse_u64(ev, w) || w < 1 || w > 64) d.add(ev.where, "execution.workers must be in [1, 64]");
-          else spec.workers = int(w);
-        } else if (ek == "on_error") {
-          if (ev.is_scalar() && ev.scalar == "fail") spec.on_error = PipelineSpec::OnError::Fail;
-          else if (ev.is_scalar() && ev.scalar == "skip_frame") spec.on_error = PipelineSpec::OnError::SkipFrame;
-          else d.add(ev.where, "execution.on_error must be fail or skip_frame");
-        } else {
-          unknown_key(d, v.key_where[j], ek, kExecutionKeys, "'execution'");
-        }
-      }
-    } else if (key == "plugin_paths") {
-      if (!v.is_sequence()) {
-        d.add(v.where, "'plugin_paths' must be a list of folders or plugin files");
-        continue;
-      }
-      for (const auto& item : v.items) {
-        if (!item.is_scalar()) {
-          d.add(item.where, "plugin_paths entries must be paths");
-          continue;
-        }
-        fs::path p(item.scalar);
-        spec.plugin_paths.emplace_back(p.is_absolute() ? p : dir / p, item.where);
-      }
-    } else if (key == "inputs") {
-      if (!v.is_sequence()) {
-        d.add(v.where, "'inputs' must be a list of stream names fed from outside");
-        continue;
-      }
-      for (const auto& item : v.items) {
-        if (item.is_scalar() && !item.scalar.empty()) spec.graph_inputs.push_back(Wire{"", item.scalar, item.where});
-        else d.add(item.where, "'inputs' entries must be stream names");
-      }
-    } else if (key == "stages") {
-      if (!v.is_sequence()) {
-        d.add(v.where, "'stages' must be a list");
-        continue;
-      }
-      for (std::size_t s = 0; s < v.items.size(); ++s) own_stages.push_back(read_stage_config(v.items[s], s, d));
-    } else {
-      unknown_key(d, kw, key, kTopKeys, "the pipeline");
-    }
-  }
-  if (extends) add_own_stages(spec, std::move(own_stages), d);
+  OwnEntries own = read_top_level(root, dir, extends, spec, d);
+  if (extends) add_own_stages(spec, std::move(own.stages), d);
   else {
-    spec.stages = std::move(own_stages);
+    spec.stages = std::move(own.stages);
     if (!root.find("stages")) d.add(top, "missing 'stages'");
   }
-  if (own_sets)
-    for (const auto& item : own_sets->items) {
+  if (own.sets)
+    for (const auto& item : own.sets->items) {
       if (!item.is_scalar()) d.add(item.where, "'set' entries must be <stage>.<param>=<value>");
       else apply_override(spec, item.scalar, item.where, d);
     }
