@@ -99,6 +99,22 @@ FrameVerdict MultiTargetTracker::check(const FrameInput& in) const {
 }
 
 const StepResult& MultiTargetTracker::step(const FrameInput& in) {
+  double dt = 0;
+  if (!accept_frame(in, dt)) return result_;
+  gather_observations(in);
+  predict_tracks(dt, in.pose);
+  gate_and_associate();
+  update_tracks(in);
+  delete_lost_tracks();
+  give_births(in);
+  counters_.live_sum += tracks_.size();
+  counters_.max_live = std::max<std::uint64_t>(counters_.max_live, tracks_.size());
+  return result_;
+}
+
+// A frame that cannot be used (bad stamp or pose, time going back) changes nothing but the
+// counters; a usable one advances the clock by dt.
+bool MultiTargetTracker::accept_frame(const FrameInput& in, double& dt) {
   result_.ended.clear();
   result_.end_reasons.clear();
   result_.born = 0;
@@ -108,14 +124,17 @@ const StepResult& MultiTargetTracker::step(const FrameInput& in) {
     result_.rejected_observations = in.observations.size();
     ++counters_.rejected_frames;
     counters_.rejected_observations += in.observations.size();
-    return result_;
+    return false;
   }
-  const double dt = has_stamp_ ? in.stamp - last_stamp_ : 0.0;
+  dt = has_stamp_ ? in.stamp - last_stamp_ : 0.0;
   has_stamp_ = true;
   last_stamp_ = in.stamp;
   ++frame_;
   ++counters_.frames;
+  return true;
+}
 
+void MultiTargetTracker::gather_observations(const FrameInput& in) {
   valid_.clear();
   z_.clear();
   for (std::size_t j = 0; j < in.observations.size(); ++j) {
@@ -129,19 +148,23 @@ const StepResult& MultiTargetTracker::step(const FrameInput& in) {
   }
   counters_.rejected_observations += result_.rejected_observations;
   counters_.observations += valid_.size();
+}
 
-  // Predict, and what each track expects to see.
-  const std::size_t rows = tracks_.size(), cols = valid_.size();
-  predicted_.resize(rows);
-  for (std::size_t i = 0; i < rows; ++i) {
+// Predict, and what each track expects to see.
+void MultiTargetTracker::predict_tracks(double dt, const SensorPose2& pose) {
+  predicted_.resize(tracks_.size());
+  for (std::size_t i = 0; i < tracks_.size(); ++i) {
     Track& t = tracks_[i];
     if (dt > 0) cv_predict(t.x, t.P, dt, config_.process);
     if (make_positive_definite(t.P)) ++counters_.covariance_repairs;
     ++t.age;
-    predicted_[i] = predict_measurement(t, in.pose);
+    predicted_[i] = predict_measurement(t, pose);
   }
+}
 
-  // Cost of every gated pair.
+// The cost of every gated pair, then one observation per track at most.
+void MultiTargetTracker::gate_and_associate() {
+  const std::size_t rows = tracks_.size(), cols = valid_.size();
   constexpr double kOutside = std::numeric_limits<double>::infinity();
   cost_.assign(rows * cols, kOutside);
   for (std::size_t i = 0; i < rows; ++i) {
@@ -153,10 +176,12 @@ const StepResult& MultiTargetTracker::step(const FrameInput& in) {
     }
   }
   associate(config_.association, solver_, cost_, rows, cols, assignment_);
+}
 
-  // Update the chosen pairs; everything else coasts on its prediction.
-  observation_used_.assign(cols, 0);
-  for (std::size_t i = 0; i < rows; ++i) {
+// Update the chosen pairs; everything else coasts on its prediction.
+void MultiTargetTracker::update_tracks(const FrameInput& in) {
+  observation_used_.assign(valid_.size(), 0);
+  for (std::size_t i = 0; i < tracks_.size(); ++i) {
     Track& t = tracks_[i];
     const int j = assignment_[i];
     std::int32_t cluster = -1;
@@ -174,8 +199,10 @@ const StepResult& MultiTargetTracker::step(const FrameInput& in) {
     }
     t.history.push(sample_of(t.x, t.P, in.sequence, in.stamp, cluster));
   }
+}
 
-  // Delete the lost: too uncertain, or unseen for too long.
+// Delete the lost: too uncertain, or unseen for too long.
+void MultiTargetTracker::delete_lost_tracks() {
   survivors_.clear();
   for (Track& t : tracks_) {
     const bool too_uncertain = t.P(0, 0) + t.P(2, 2) > config_.max_position_variance;
@@ -190,10 +217,12 @@ const StepResult& MultiTargetTracker::step(const FrameInput& in) {
   }
   tracks_.swap(survivors_);
   counters_.tracks_ended += result_.ended.size();
+}
 
-  // Births from what no track took.
+// Births from what no track took.
+void MultiTargetTracker::give_births(const FrameInput& in) {
   unmatched_.clear();
-  for (std::size_t j = 0; j < cols; ++j)
+  for (std::size_t j = 0; j < valid_.size(); ++j)
     if (!observation_used_[j]) unmatched_.push_back(valid_[j]);
   born_.clear();
   const BirthRules rules{config_.birth_hits, config_.birth_max_gap, gate_};
@@ -211,9 +240,6 @@ const StepResult& MultiTargetTracker::step(const FrameInput& in) {
   }
   result_.born = born_.size();
   counters_.tracks_born += born_.size();
-  counters_.live_sum += tracks_.size();
-  counters_.max_live = std::max<std::uint64_t>(counters_.max_live, tracks_.size());
-  return result_;
 }
 
 }  // namespace pnlidar::tracking

@@ -120,6 +120,14 @@ class MultiTargetTracker {
  private:
   MeasurementPrediction predict_measurement(const Track& t, const SensorPose2& pose) const;
   FrameVerdict check(const FrameInput& in) const;
+  // The steps of step(), in order.
+  bool accept_frame(const FrameInput& in, double& dt);
+  void gather_observations(const FrameInput& in);
+  void predict_tracks(double dt, const SensorPose2& pose);
+  void gate_and_associate();
+  void update_tracks(const FrameInput& in);
+  void delete_lost_tracks();
+  void give_births(const FrameInput& in);
 
   TrackerConfig config_;
   UnscentedWeights weights_;
