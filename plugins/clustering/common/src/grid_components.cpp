@@ -209,16 +209,22 @@ void GridComponents::radix_sort(std::size_t n, int bits) {
 
 void GridComponents::grid_pass(std::uint32_t b, std::uint32_t e, const float lo[3], const double extent_cells[3]) {
   const std::uint32_t n = e - b;
-  const double inv = 1.0 / cell_;
   // Cell coordinates are offset by 2 and each field has room for coordinate + 2, so the key
   // of a neighbour column (cx + dx, cy + dy) never aliases another real column.
-  std::uint32_t top[3];
-  int bits[3];
+  CellKeyLayout layout;
   for (int a = 0; a < 3; ++a) {
-    top[a] = std::uint32_t(extent_cells[a]) + 1;  // >= every floor((v - lo) / cell)
-    bits[a] = std::bit_width(top[a] + 5u);
+    const auto top = std::uint32_t(extent_cells[a]) + 1;  // >= every floor((v - lo) / cell)
+    layout.bits[a] = std::bit_width(top + 5u);
   }
-  const int shift_y = bits[2], shift_x = bits[1] + bits[2];
+  sort_into_cells(b, n, lo, layout);
+  const auto first_cell = std::uint32_t(parent_.size());
+  make_cells(b, n);
+  make_columns(first_cell, std::uint32_t(parent_.size()), layout.shift_y());
+  link_neighbour_columns(layout);
+}
+
+// Every point's cell key, and the points' order sorted by it.
+void GridComponents::sort_into_cells(std::uint32_t b, std::uint32_t n, const float lo[3], const CellKeyLayout& layout) {
   if (keys_.size() < n) {
     keys_.resize(n);
     keys_tmp_.resize(n);
@@ -226,7 +232,9 @@ void GridComponents::grid_pass(std::uint32_t b, std::uint32_t e, const float lo[
     perm_tmp_.resize(n);
   }
   // (v - lo) * inv never exceeds extent_cells by more than rounding, so floor() <= top.
+  const double inv = 1.0 / cell_;
   const double lox = lo[0], loy = lo[1], loz = lo[2];
+  const int shift_x = layout.shift_x(), shift_y = layout.shift_y();
   const float *X = lx_.data(), *Y = ly_.data(), *Z = lz_.data();
   const std::uint32_t* work = work_.data() + b;
   std::uint64_t* keys = keys_.data();
@@ -239,9 +247,11 @@ void GridComponents::grid_pass(std::uint32_t b, std::uint32_t e, const float lo[
     keys[k] = (cx << shift_x) | (cy << shift_y) | cz;
     perm[k] = k;
   }
-  radix_sort(n, bits[0] + bits[1] + bits[2]);
+  radix_sort(n, layout.bits[0] + layout.bits[1] + layout.bits[2]);
+}
 
-  // Cells, with their points copied in cell order.
+// Cells, with their points copied in cell order and their bounding boxes.
+void GridComponents::make_cells(std::uint32_t b, std::uint32_t n) {
   const auto first_cell = std::uint32_t(parent_.size());
   std::uint32_t soa = first_cell ? cell_begin_.back() + cell_size_.back() : 0;
   std::uint64_t prev = ~std::uint64_t(0);
@@ -268,9 +278,10 @@ void GridComponents::grid_pass(std::uint32_t b, std::uint32_t e, const float lo[
     bx.hi[1] = std::max(bx.hi[1], y);
     bx.hi[2] = std::max(bx.hi[2], z);
   }
-  const auto end_cell = std::uint32_t(parent_.size());
+}
 
-  // Columns: runs of cells with equal (x, y).
+// Columns: runs of cells with equal (x, y).
+void GridComponents::make_columns(std::uint32_t first_cell, std::uint32_t end_cell, int shift_y) {
   col_key_.clear();
   col_begin_.clear();
   for (std::uint32_t d = first_cell; d < end_cell; ++d) {
@@ -281,13 +292,15 @@ void GridComponents::grid_pass(std::uint32_t b, std::uint32_t e, const float lo[
     }
   }
   col_begin_.push_back(end_cell);
-  const std::size_t columns = col_key_.size();
+}
 
-  // Neighbour columns: (x, y+1), (x, y+2) follow the column directly in key order; the rows
-  // x+1 and x+2 are each one window of at most five keys (y-2 .. y+2), found with a cursor
-  // per row that only moves forward.
-  const std::uint64_t row = std::uint64_t(1) << bits[1];
-  const std::uint64_t zmask = (std::uint64_t(1) << bits[2]) - 1;
+// Neighbour columns: (x, y+1), (x, y+2) follow the column directly in key order; the rows
+// x+1 and x+2 are each one window of at most five keys (y-2 .. y+2), found with a cursor
+// per row that only moves forward.
+void GridComponents::link_neighbour_columns(const CellKeyLayout& layout) {
+  const std::size_t columns = col_key_.size();
+  const std::uint64_t row = std::uint64_t(1) << layout.bits[1];
+  const std::uint64_t zmask = (std::uint64_t(1) << layout.bits[2]) - 1;
   std::size_t cursor[3] = {0, 0, 0};
   for (std::size_t col = 0; col < columns; ++col) {
     const std::uint32_t c0 = col_begin_[col], c1 = col_begin_[col + 1];

@@ -59,7 +59,18 @@ class GridComponents {
 
   void run_positions(std::size_t m);
   void process_part(std::uint32_t b, std::uint32_t e);
+  // How a part's cell coordinates pack into one 64-bit key: x, then y, then z bits.
+  struct CellKeyLayout {
+    int bits[3];
+    int shift_y() const { return bits[2]; }
+    int shift_x() const { return bits[1] + bits[2]; }
+  };
   void grid_pass(std::uint32_t b, std::uint32_t e, const float lo[3], const double extent_cells[3]);
+  // The steps of grid_pass, in order.
+  void sort_into_cells(std::uint32_t b, std::uint32_t n, const float lo[3], const CellKeyLayout& layout);
+  void make_cells(std::uint32_t b, std::uint32_t n);
+  void make_columns(std::uint32_t first_cell, std::uint32_t end_cell, int shift_y);
+  void link_neighbour_columns(const CellKeyLayout& layout);
   void sweep_pass(std::uint32_t b, std::uint32_t e, int axis);
   void sort_part(std::uint32_t b, std::uint32_t e, int axis);
   void radix_sort(std::size_t n, int bits);
