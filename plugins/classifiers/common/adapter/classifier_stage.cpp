@@ -141,6 +141,102 @@ struct ClassifierStage::State {
   std::uint64_t frames = 0, frames_without_model = 0;
   std::shared_ptr<const ModelVerdict> last_verdict;
 
+  void read_settings(StageContext& ctx, const Params& p) {
+    backend->configure(p);
+    name = ctx.name();
+    seed = ctx.seed();
+    threshold = p.get<float>("threshold");
+    lag = p.get<std::uint64_t>("model_lag");
+    deterministic = ctx.deterministic();
+    training_set = ctx.resource<TrainingSet>("training_set");
+    model_out = ctx.resource<ClassifierModel>("model");
+    verdict_out = ctx.resource<ModelVerdict>("gate");
+
+    shared = std::make_shared<Shared>();
+    shared->backend = backend;
+    shared->balance = classify::parse_balance(p.get<std::string>("balance"));
+    shared->deterministic = deterministic;
+    shared->gate = p.get<bool>("gate");
+    shared->gate_tolerance = p.get<double>("gate_tolerance");
+    shared->log = ctx.log();
+    if (p.get<bool>("save_models") && !ctx.output_dir().empty())
+      shared->saver.open(ctx.output_dir() / "models" / ctx.name(), ctx.log());
+  }
+
+  void read_announcement(StageContext& ctx) {
+    const nlohmann::json& described = ctx.input_description("features");
+    if (described.is_object() && described.contains("signature") && described["signature"].is_string()) {
+      signature = described["signature"].get<std::string>();
+      dimension = described.value("dimension", 0u);
+      announced = true;
+    }
+  }
+
+  // Why a model or samples of `has` (dimension `dim`) cannot serve the announced features; empty if they can.
+  std::string announced_clash(const std::string& what, const std::string& has, std::uint32_t dim) const {
+    if (!announced) return {};  // checked against the first FeatureMatrix instead
+    if (has != signature) return signature_clash(what, has, signature) + " (as its producer announced)";
+    if (dimension != 0 && dim != dimension)
+      return what + " has dimension " + std::to_string(dim) + ", but input 'features' has " + std::to_string(dimension);
+    return {};
+  }
+
+  // The newest model the earlier run saved replaces what `model` or `training_samples` would give.
+  void resume_from(StageContext& ctx, const std::filesystem::path& latest) {
+    const std::string what = "the model to resume from, " + latest.string();
+    std::shared_ptr<ScaledModel> m;
+    try {
+      m = load_model_file(*backend, latest);
+    } catch (const std::exception& e) {
+      throw std::runtime_error("resuming: " + std::string(e.what()));
+    }
+    if (std::string clash = announced_clash(what, m->signature, m->dimension); !clash.empty())
+      throw std::runtime_error(clash);
+    resumed_round = m->round;
+    initial_source = "resumed:" + latest.string();
+    shared->log.info("resumed from the model of round {} ({})", m->round, latest.string());
+    use(m, initial_source);
+    publish_earlier_models(ctx);
+  }
+
+  void load_model(const std::string& file) {
+    std::shared_ptr<ScaledModel> m;
+    try {
+      m = load_model_file(*backend, file);
+    } catch (const std::exception& e) {
+      throw ParamError("model", e.what());
+    }
+    if (std::string clash = announced_clash("model file '" + file + "'", m->signature, m->dimension); !clash.empty())
+      throw ParamError("model", clash);
+    shared->saver.save(*m, 0);
+    initial_source = "file:" + file;
+    use(m, initial_source);
+  }
+
+  void train_on_samples(const std::string& file) {
+    TrainingResult t;
+    try {
+      const sample_files::SampleTable samples = sample_files::read(file);
+      const sample_files::Sidecar& about = samples.about;
+      if (std::string clash = announced_clash("training samples '" + file + "'", about.signature, about.dimension);
+          !clash.empty())
+        throw ParamError("training_samples", clash);
+      TrainingSource src{"training samples '" + file + "'", about.signature, about.dimension, samples.values,
+                         samples.labels};
+      t = train_model(*backend, src, shared->balance, classify::mix_seed(seed, 0), 0, {});
+    } catch (const ParamError&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw ParamError("training_samples", e.what());
+    }
+    shared->saver.save(*t.model, 0);
+    nlohmann::json record = round_record(*t.model, t.train_ms);
+    record["used_from_frame"] = 0;
+    rounds.push_back(std::move(record));
+    initial_source = "training_samples:" + file;
+    use(t.model, initial_source);
+  }
+
   void use(std::shared_ptr<const ScaledModel> m, std::string from) {
     model = std::move(m);
     source = std::move(from);
@@ -329,95 +425,13 @@ ClassifierStage::~ClassifierStage() {
 
 void ClassifierStage::open(StageContext& ctx, const Params& p) {
   State& s = *s_;
-  s.backend->configure(p);
-  s.name = ctx.name();
-  s.seed = ctx.seed();
-  s.threshold = p.get<float>("threshold");
-  s.lag = p.get<std::uint64_t>("model_lag");
-  s.deterministic = ctx.deterministic();
-  s.training_set = ctx.resource<TrainingSet>("training_set");
-  s.model_out = ctx.resource<ClassifierModel>("model");
-  s.verdict_out = ctx.resource<ModelVerdict>("gate");
-
-  s.shared = std::make_shared<Shared>();
-  s.shared->backend = s.backend;
-  s.shared->balance = classify::parse_balance(p.get<std::string>("balance"));
-  s.shared->deterministic = s.deterministic;
-  s.shared->gate = p.get<bool>("gate");
-  s.shared->gate_tolerance = p.get<double>("gate_tolerance");
-  s.shared->log = ctx.log();
-  if (p.get<bool>("save_models") && !ctx.output_dir().empty())
-    s.shared->saver.open(ctx.output_dir() / "models" / ctx.name(), ctx.log());
-
-  const nlohmann::json& described = ctx.input_description("features");
-  if (described.is_object() && described.contains("signature") && described["signature"].is_string()) {
-    s.signature = described["signature"].get<std::string>();
-    s.dimension = described.value("dimension", 0u);
-    s.announced = true;
-  }
-
-  // Why a model or samples of `has` (dimension `dim`) cannot serve the announced features; empty if they can.
-  auto announced_clash = [&](const std::string& what, const std::string& has, std::uint32_t dim) -> std::string {
-    if (!s.announced) return {};  // checked against the first FeatureMatrix instead
-    if (has != s.signature) return signature_clash(what, has, s.signature) + " (as its producer announced)";
-    if (s.dimension != 0 && dim != s.dimension)
-      return what + " has dimension " + std::to_string(dim) + ", but input 'features' has " + std::to_string(s.dimension);
-    return {};
-  };
-
+  s.read_settings(ctx, p);
+  s.read_announcement(ctx);
   if (!ctx.resuming()) s.shared->saver.remove_earlier_models();
   const std::filesystem::path latest = s.shared->saver.latest_path();
-  if (ctx.resuming() && s.shared->saver.enabled() && std::filesystem::exists(latest)) {
-    // The newest model the earlier run saved replaces what `model` or `training_samples` would give.
-    const std::string what = "the model to resume from, " + latest.string();
-    std::shared_ptr<ScaledModel> m;
-    try {
-      m = load_model_file(*s.backend, latest);
-    } catch (const std::exception& e) {
-      throw std::runtime_error("resuming: " + std::string(e.what()));
-    }
-    if (std::string clash = announced_clash(what, m->signature, m->dimension); !clash.empty())
-      throw std::runtime_error(clash);
-    s.resumed_round = m->round;
-    s.initial_source = "resumed:" + latest.string();
-    s.shared->log.info("resumed from the model of round {} ({})", m->round, latest.string());
-    s.use(m, s.initial_source);
-    s.publish_earlier_models(ctx);
-  } else if (const std::string file = p.get<std::string>("model"); !file.empty()) {
-    std::shared_ptr<ScaledModel> m;
-    try {
-      m = load_model_file(*s.backend, file);
-    } catch (const std::exception& e) {
-      throw ParamError("model", e.what());
-    }
-    if (std::string clash = announced_clash("model file '" + file + "'", m->signature, m->dimension); !clash.empty())
-      throw ParamError("model", clash);
-    s.shared->saver.save(*m, 0);
-    s.initial_source = "file:" + file;
-    s.use(m, s.initial_source);
-  } else if (const std::string file = p.get<std::string>("training_samples"); !file.empty()) {
-    TrainingResult t;
-    try {
-      const sample_files::SampleTable samples = sample_files::read(file);
-      const sample_files::Sidecar& about = samples.about;
-      if (std::string clash = announced_clash("training samples '" + file + "'", about.signature, about.dimension);
-          !clash.empty())
-        throw ParamError("training_samples", clash);
-      TrainingSource src{"training samples '" + file + "'", about.signature, about.dimension, samples.values,
-                         samples.labels};
-      t = train_model(*s.backend, src, s.shared->balance, classify::mix_seed(s.seed, 0), 0, {});
-    } catch (const ParamError&) {
-      throw;
-    } catch (const std::exception& e) {
-      throw ParamError("training_samples", e.what());
-    }
-    s.shared->saver.save(*t.model, 0);
-    nlohmann::json record = round_record(*t.model, t.train_ms);
-    record["used_from_frame"] = 0;
-    s.rounds.push_back(std::move(record));
-    s.initial_source = "training_samples:" + file;
-    s.use(t.model, s.initial_source);
-  }
+  if (ctx.resuming() && s.shared->saver.enabled() && std::filesystem::exists(latest)) s.resume_from(ctx, latest);
+  else if (const std::string file = p.get<std::string>("model"); !file.empty()) s.load_model(file);
+  else if (const std::string file = p.get<std::string>("training_samples"); !file.empty()) s.train_on_samples(file);
   s.initial_model = s.model;
 }
 
