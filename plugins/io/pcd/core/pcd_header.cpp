@@ -142,6 +142,9 @@ class HeaderParser {
       for (unsigned char c : text)
         if (c < 0x20 && c != '\t' && c != '\r') fail("binary bytes in the header: not a PCD file");
       auto w = split_words(text);
+      // PCL ends its header at a line of only spaces, tabs or '\r' (and then reads whatever
+      // follows as the body), so such a line is refused rather than skipped.
+      if (w.empty() && !text.empty()) fail("a blank line of spaces or tabs in the header: PCL would end the header here");
       if (w.empty() || w[0][0] == '#') continue;
       line(w);
       if (!h_.data.empty()) {

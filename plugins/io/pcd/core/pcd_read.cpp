@@ -195,8 +195,7 @@ Scan read_pcd(const std::filesystem::path& file) {
   if (header.data == "binary") check_binary_size(in, header, name);
   if (header.data == "binary_compressed") check_compressed_sizes(in, header, name);
   in.close();
-  // A scan with no returns is a valid frame; PCL 1.13 dereferences null on some such files
-  // (found by fuzzing), so it is not asked to read them.
+  // A scan with no returns is a valid frame, and PCL has nothing to read in it.
   if (header.points == 0) {
     Scan empty;
     empty.has_ring = has_any(header, kRingNames);

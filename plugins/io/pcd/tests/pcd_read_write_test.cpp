@@ -168,8 +168,19 @@ TEST(PcdReadWrite, RefusesHeaderLinesAfterData) {
   EXPECT_EQ(read_pcd(fine).points[0].z, 3.0f);
 }
 
-// Found by fuzzing: PCL 1.13 read through a null pointer on a binary file of no points with
-// bytes after its header. A scan of no returns is a frame like any other.
+// A scan of no returns is a frame like any other.
+// Found by fuzzing: PCL ends its header at a line of only spaces or tabs, reads the rest as a
+// body of no fields and read through a null pointer (twice: 32 points, and none).
+TEST(PcdReadWrite, RefusesABlankLineInTheHeader) {
+  ScratchDir dir;
+  const auto file = dir.write("blank.pcd", " \n" + ascii_header("x y z", "4 4 4", "F F F", 1) + "1 2 3\n");
+  EXPECT_THAT(error_of(file), HasSubstr(file.string() + ":1: a blank line of spaces or tabs in the header"));
+  const auto tab = dir.write("tab.pcd", "VERSION 0.7\n\t\n" + ascii_header("x y z", "4 4 4", "F F F", 1) + "1 2 3\n");
+  EXPECT_THAT(error_of(tab), HasSubstr(tab.string() + ":2: a blank line"));
+  const auto empty_line = dir.write("empty.pcd", "VERSION 0.7\n\n" + ascii_header("x y z", "4 4 4", "F F F", 1) + "1 2 3\n");
+  EXPECT_EQ(read_pcd(empty_line).points.size(), 1u);  // an empty line PCL skips, as here
+}
+
 TEST(PcdReadWrite, AFileOfNoPointsIsAnEmptyScan) {
   ScratchDir dir;
   const auto file = dir.write("none.pcd", "VERSION 0.7\nFIELDS x y z ring t\nSIZE 4 4 4 2 4\nTYPE F F F U U\n"
