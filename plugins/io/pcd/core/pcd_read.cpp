@@ -176,6 +176,12 @@ void check_compressed_sizes(std::istream& in, const PcdHeader& header, const std
   if (sizes[0] > left - 8)
     throw std::runtime_error(name + ": the binary_compressed body claims " + std::to_string(sizes[0]) +
                              " compressed bytes; the file holds " + std::to_string(left - 8));
+  // LZF writes at most 264 bytes for 3 (its longest back-reference), so a body that claims to
+  // expand more than 88-fold is corrupt; PCL would allocate the claim first.
+  if (std::uint64_t(sizes[1]) > 88 * std::uint64_t(sizes[0]) + 64)
+    throw std::runtime_error(name + ": the binary_compressed body claims " + std::to_string(sizes[1]) +
+                             " bytes uncompressed from " + std::to_string(sizes[0]) +
+                             " compressed; LZF expands at most 88-fold: the file is corrupt");
   const bool representable = point_bytes == 0 || header.points <= std::uint64_t(UINT32_MAX) / point_bytes;
   if (!representable || std::uint64_t(sizes[1]) != header.points * point_bytes)
     throw std::runtime_error(name + ": the binary_compressed body claims " + std::to_string(sizes[1]) +

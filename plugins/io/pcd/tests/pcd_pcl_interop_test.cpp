@@ -66,30 +66,43 @@ TEST(PcdPclInterop, ReadsWhatPclWritesInEveryEncoding) {
   }
 }
 
-// Found by fuzzing: PCL allocates the uncompressed size a binary_compressed body claims
-// (here 3.9 GB) before it checks it. read_pcd checks it against the header first.
-TEST(PcdPclInterop, RefusesACompressedBodyThatClaimsMoreThanItsPoints) {
+std::string pcl_compressed_file_with_claim(const ScratchDir& dir, std::uint32_t claimed) {
   pcl::PointCloud<pcl::PointXYZI> cloud;
   for (int i = 0; i < 10; ++i) cloud.push_back(pcl::PointXYZI{float(i), 1.0f, 0.5f, 7.0f});
-  ScratchDir dir;
   const auto file = dir / "compressed.pcd";
-  ASSERT_EQ(pcl::PCDWriter().writeBinaryCompressed(file.string(), cloud), 0);
+  EXPECT_EQ(pcl::PCDWriter().writeBinaryCompressed(file.string(), cloud), 0);
   std::string bytes;
   {
     std::ifstream in(file, std::ios::binary);
     bytes.assign(std::istreambuf_iterator<char>(in), {});
   }
   const std::size_t body = bytes.find("DATA binary_compressed\n") + std::string("DATA binary_compressed\n").size();
-  const std::uint32_t claimed = 3905699752u;
   bytes.replace(body + 4, 4, reinterpret_cast<const char*>(&claimed), 4);
-  const auto corrupt = dir.write("corrupt.pcd", bytes);
+  return bytes;
+}
+
+std::string error_reading(const std::filesystem::path& file) {
   try {
-    (void)read_pcd(corrupt);
-    FAIL() << "the file was read";
+    (void)read_pcd(file);
   } catch (const std::runtime_error& e) {
-    EXPECT_THAT(e.what(), ::testing::HasSubstr(corrupt.string() + ": the binary_compressed body claims 3905699752 bytes "
-                                               "uncompressed; the header's 10 points of 16 bytes take 160"));
+    return e.what();
   }
+  return "(the file was read)";
+}
+
+// Found by fuzzing: PCL allocates the uncompressed size a binary_compressed body claims
+// (here 3.9 GB) before it checks it. read_pcd checks it against LZF's ratio and the header first.
+TEST(PcdPclInterop, RefusesACompressedBodyThatClaimsMoreThanItsPoints) {
+  ScratchDir dir;
+  const auto huge = dir.write("huge.pcd", pcl_compressed_file_with_claim(dir, 3905699752u));
+  EXPECT_THAT(error_reading(huge), ::testing::HasSubstr(huge.string() + ": the binary_compressed body claims 3905699752 "
+                                                        "bytes uncompressed from "));
+  EXPECT_THAT(error_reading(huge), ::testing::HasSubstr("LZF expands at most 88-fold"));
+  const auto more = dir.write("more.pcd", pcl_compressed_file_with_claim(dir, 161));
+  EXPECT_THAT(error_reading(more), ::testing::HasSubstr(more.string() + ": the binary_compressed body claims 161 bytes "
+                                                        "uncompressed; the header's 10 points of 16 bytes take 160"));
+  const auto right = dir.write("right.pcd", pcl_compressed_file_with_claim(dir, 160));
+  EXPECT_EQ(read_pcd(right).points.size(), 10u);
 }
 
 }  // namespace
