@@ -22,6 +22,7 @@ add_library(pnlidar_framework SHARED
   src/metrics_io.cpp
   src/types_json.cpp
   src/shipped_files.cpp
+  src/feature_set.cpp
   src/testing/stage_harness.cpp
 )
 add_library(pnlidar::framework ALIAS pnlidar_framework)

@@ -53,6 +53,20 @@ const nlohmann::json& StageContext::input_description(std::string_view port) con
   throw std::logic_error(fmt::format("input '{}' is not declared in the stage's contract", port));
 }
 
+void StageContext::describe_features(std::string_view port, const FeatureSetDescription& features) {
+  describe_output(port, features.to_json());
+}
+
+std::optional<FeatureSetDescription> StageContext::input_features(std::string_view port) const {
+  const nlohmann::json& announced = input_description(port);
+  if (!FeatureSetDescription::announced_in(announced)) return std::nullopt;
+  try {
+    return FeatureSetDescription::from_json(announced);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(fmt::format("input '{}': its producer announced a malformed feature set: {}", port, e.what()));
+  }
+}
+
 ResourceCell* StageContext::resource_cell(std::string_view name, std::string_view type) const {
   const auto& specs = rt_.contract().resources();
   for (std::size_t i = 0; i < specs.size(); ++i) {

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -16,6 +17,7 @@
 #include "pnlidar/payload.h"
 #include "pnlidar/resources.h"
 #include "pnlidar/tasks.h"
+#include "pnlidar/types/feature_set.h"
 
 namespace pnlidar {
 
@@ -59,6 +61,11 @@ class PNLIDAR_API StageContext {
   // Consumers, in open(): what the producer of input `port` said it will carry; null when it
   // said nothing or the port is unwired. Stages open in schedule order, producers first.
   const nlohmann::json& input_description(std::string_view port) const;
+  // The typed form of both for streams of feature rows (FeatureMatrix, SampleBatch).
+  void describe_features(std::string_view port, const FeatureSetDescription& features);
+  // What the producer of input `port` announced: nullopt when it announced no feature set;
+  // a malformed announcement throws std::runtime_error naming the port.
+  std::optional<FeatureSetDescription> input_features(std::string_view port) const;
 
  private:
   ResourceCell* resource_cell(std::string_view name, std::string_view type) const;

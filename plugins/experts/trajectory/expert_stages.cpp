@@ -161,9 +161,9 @@ void TrajectoryExpertStage<K>::open(StageContext& ctx, const Params& p) {
     throw ParamError("max_entries", e.what());
   }
   features_ = {};
-  features_.announce(ctx.input_description("detections"));
+  features_.announce(ctx.input_features("detections"));
   if (features_.known())
-    ctx.describe_output("samples", {{"signature", features_.signature()}, {"dimension", features_.dimension()}});
+    ctx.describe_features("samples", features_.description());
 }
 
 template <ExpertKind K>

@@ -40,9 +40,9 @@ void RandomNegativesStage::open(StageContext& ctx, const Params& p) {
   motion.require_human = false;  // the motion alone says "human-like"; no classifier is asked
   human_like_.emplace(motion, std::size_t(p.get<std::int64_t>("max_entries")));
   features_ = {};
-  features_.announce(ctx.input_description("detections"));
+  features_.announce(ctx.input_features("detections"));
   if (features_.known())
-    ctx.describe_output("samples", {{"signature", features_.signature()}, {"dimension", features_.dimension()}});
+    ctx.describe_features("samples", features_.description());
   reset();
 }
 

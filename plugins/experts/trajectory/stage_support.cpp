@@ -137,15 +137,10 @@ void feed(tx::TrajectoryExpert& expert, const TrackList& tracks, const Detection
     hand_over(h.id, h.points.empty() ? nullptr : &h.points.back(), true);
 }
 
-void FeatureSetGuard::announce(const nlohmann::json& about) {
-  // Announcements of another shape (another producer's conventions) are left to the first frame.
-  if (!about.is_object()) return;
-  const auto sig = about.find("signature"), dim = about.find("dimension");
-  if (sig == about.end() || dim == about.end() || !sig->is_string() || !dim->is_number_integer() ||
-      dim->get<std::int64_t>() <= 0)
-    return;
-  signature_ = sig->get<std::string>();
-  dimension_ = dim->get<std::uint32_t>();
+void FeatureSetGuard::announce(const std::optional<FeatureSetDescription>& announced) {
+  if (!announced) return;  // the first frame fixes the set
+  signature_ = announced->signature;
+  dimension_ = announced->dimension;
   from_ = "the detections input's announcement";
 }
 

@@ -45,8 +45,9 @@ void feed(tx::TrajectoryExpert& expert, const TrackList& tracks, const Detection
 // made one, else from the first frame.
 class FeatureSetGuard {
  public:
-  // Reads {"signature", "dimension"} from an announcement, if it has them.
-  void announce(const nlohmann::json& description);
+  // Takes the set the detections' producer announced, if it announced one.
+  void announce(const std::optional<FeatureSetDescription>& announced);
+  FeatureSetDescription description() const { return {*signature_, dimension_, {}}; }
   // Throws when `features` differ from the set fixed so far (fixing it on the first frame).
   void check(const FeatureMatrix& features);
   bool known() const { return signature_.has_value(); }

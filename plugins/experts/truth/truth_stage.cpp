@@ -107,14 +107,12 @@ class TruthExpert : public Stage {
     seed_ = ctx.seed();
     stream_ = experts::StreamPicker({positives_, negatives_, p.get<double>("keep_probability")}, seed_);
 
-    const nlohmann::json& about = ctx.input_description("features");
-    // Announcements of another shape (another producer's conventions) are left to the first frame.
-    if (about.is_object() && about.value("signature", nlohmann::json()).is_string() &&
-        about.value("dimension", nlohmann::json()).is_number_integer() && about["dimension"].get<std::int64_t>() > 0) {
-      signature_ = about["signature"].get<std::string>();
-      dimension_ = about["dimension"].get<std::uint32_t>();
+    // Without an announcement the first frame fixes the feature set.
+    if (const auto features = ctx.input_features("features")) {
+      signature_ = features->signature;
+      dimension_ = features->dimension;
       signature_from_ = "the features input's announcement";
-      ctx.describe_output("samples", {{"signature", *signature_}, {"dimension", dimension_}});
+      ctx.describe_features("samples", *features);
     }
     if (uniform_) plan_emission(ctx);
     reset();

@@ -60,12 +60,8 @@ class ClusterFeatureStage : public Stage {
     options_.intensity_max = range.at(1);
     signature_ = set_.signature();
     layout_.clear();
-    nlohmann::json layout = nlohmann::json::array();
-    for (const auto& slot : set_.layout()) {
-      layout_.push_back({std::string(slot.name), slot.offset, slot.size});
-      layout.push_back({{"name", std::string(slot.name)}, {"offset", slot.offset}, {"size", slot.size}});
-    }
-    ctx.describe_output("features", {{"signature", signature_}, {"dimension", set_.dimension()}, {"layout", layout}});
+    for (const auto& slot : set_.layout()) layout_.push_back({std::string(slot.name), slot.offset, slot.size});
+    ctx.describe_features("features", FeatureSetDescription{signature_, set_.dimension(), layout_});
   }
 
   void process(FrameContext& f) override {

@@ -39,10 +39,8 @@ class SamplesSink : public Stage {
     fs::create_directories(path_.parent_path(), ec);
     if (ec) throw ParamError("file", fmt::format("{}: cannot create its folder: {}", path_.string(), ec.message()));
 
-    const nlohmann::json& about = ctx.input_description("samples");
-    if (about.is_object() && about.value("signature", nlohmann::json()).is_string() &&
-        about.value("dimension", nlohmann::json()).is_number_integer()) {
-      expected_ = {about["signature"].get<std::string>(), about["dimension"].get<std::uint32_t>()};
+    if (const auto samples = ctx.input_features("samples")) {
+      expected_ = {samples->signature, samples->dimension};
       expected_from_ = "the announcement of input 'samples'";
     }
 

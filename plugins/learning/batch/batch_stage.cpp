@@ -123,11 +123,8 @@ class BatchLearner : public Stage {
     // What was recorded fixes the feature set first, so a mismatch never touches its files.
     if (earlier.found) restore_samples(earlier);
     for (const char* port : kPorts) {
-      const nlohmann::json& about = ctx.input_description(port);
-      if (about.is_object() && about.value("signature", nlohmann::json()).is_string() &&
-          about.value("dimension", nlohmann::json()).is_number_integer() && about["dimension"].get<std::int64_t>() > 0)
-        adopt(about["signature"].get<std::string>(), about["dimension"].get<std::uint32_t>(),
-              fmt::format("the announcement of input '{}'", port));
+      if (const auto samples = ctx.input_features(port))
+        adopt(samples->signature, samples->dimension, fmt::format("the announcement of input '{}'", port));
     }
     std::optional<sample_files::SampleTable> seed;
     if (const auto file = p.get<std::string>("samples"); !file.empty()) {

@@ -164,10 +164,9 @@ struct ClassifierStage::State {
   }
 
   void read_announcement(StageContext& ctx) {
-    const nlohmann::json& described = ctx.input_description("features");
-    if (described.is_object() && described.contains("signature") && described["signature"].is_string()) {
-      signature = described["signature"].get<std::string>();
-      dimension = described.value("dimension", 0u);
+    if (const auto features = ctx.input_features("features")) {
+      signature = features->signature;
+      dimension = features->dimension;
       announced = true;
     }
   }

@@ -51,6 +51,22 @@ double accuracy(const Detections& d, const std::vector<std::int8_t>& truth) {
   return double(right) / double(d.size());
 }
 
+// An announcement is checked in one place (FeatureSetDescription); a malformed one is an
+// error at open that names the port.
+TEST(SvmStage, RefusesAMalformedAnnouncementOfItsFeatures) {
+  StageHarnessOptions o;
+  o.input_descriptions = {{"features", {{"signature", kSignature}, {"dimension", 0}}}};
+  try {
+    StageHarness h("type: classifiers.svm\nparams: {}", o);
+    FAIL() << "the stage opened";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("input 'features': its producer announced a malformed feature set: "
+                                         "'dimension' = 0; must be at least 1"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(SvmStage, TrainsOnTrainingSamplesAtOpen) {
   Data data;
   StageHarness h("type: classifiers.svm\nparams: {training_samples: " + data.samples.string() + "}",

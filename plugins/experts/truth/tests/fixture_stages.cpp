@@ -20,7 +20,7 @@ class TruthClusters : public Stage {
     c.output<FeatureMatrix>("features");
   }
   void open(StageContext& ctx, const Params&) override {
-    ctx.describe_output("features", {{"signature", "fixture/1:points,range"}, {"dimension", 2}});
+    ctx.describe_features("features", FeatureSetDescription{"fixture/1:points,range", 2, {}});
   }
   void process(FrameContext& f) override {
     auto cloud = f.in_ptr<PointCloud>("cloud");
