@@ -201,7 +201,7 @@ class BatchLearner : public Stage {
           {"batches", totals_[i].batches}, {"positives", totals_[i].positives}, {"negatives", totals_[i].negatives}};
     const std::uint64_t used = schedule_.used_per_class();
     return {{"kind", "learning_batches"},
-            {"rounds", rounds_},
+            {"rounds", to_json(rounds_)},
             {"totals", totals},
             {"collecting", schedule_.collecting()},
             {"waiting",
@@ -309,9 +309,9 @@ class BatchLearner : public Stage {
   }
 
   // A resumed run: the rounds given out before, so that none is given out twice.
-  learning::RoundSchedule restore_schedule(const nlohmann::json& rounds) {
+  learning::RoundSchedule restore_schedule(const std::vector<GivenRound>& rounds) {
     rounds_ = rounds;
-    const std::uint64_t used = rounds.empty() ? 0 : rounds.back()["positives"].get<std::uint64_t>();
+    const std::uint64_t used = rounds.empty() ? 0 : rounds.back().positives;
     learning::RoundSchedule s;
     try {
       s = learning::RoundSchedule::resumed(rules_, pool_.positives(), pool_.negatives(), rounds.size(), used);
@@ -337,7 +337,7 @@ class BatchLearner : public Stage {
   // samples coming in are about the model before it.
   bool waiting_for_model() const {
     if (!await_model_ || rounds_.empty() || model_.version() == 0) return false;
-    const std::int64_t last = rounds_.back()["round"].get<std::int64_t>();
+    const auto last = std::int64_t(rounds_.back().round);
     if (gate_ && gate_.version() > 0)
       if (const auto verdict = gate_.get(); verdict && verdict->round >= last) return false;  // decided, used or not
     const auto model = model_.get();
@@ -353,8 +353,7 @@ class BatchLearner : public Stage {
         warned_wait_ = true;
         log_->warn("round {} has waited {} s for the classifier to use the model of round {} (did its training "
                    "fail?)",
-                   rounds_.back()["round"].get<std::int64_t>() + 1, kLongWait.count(),
-                   rounds_.back()["round"].get<std::int64_t>());
+                   rounds_.back().round + 1, kLongWait.count(), rounds_.back().round);
       }
       return;
     }
@@ -363,11 +362,7 @@ class BatchLearner : public Stage {
     const auto round = schedule_.next();
     if (!round) return;
     auto set = make_set(round->number, round->per_class, sequence);
-    rounds_.push_back({{"round", set->round},
-                       {"sequence", sequence},
-                       {"positives", set->positives()},
-                       {"negatives", set->negatives()},
-                       {"rows", set->rows()}});
+    rounds_.push_back({set->round, sequence, set->positives(), set->negatives(), set->rows()});
     log_->info("round {} at frame {}: {} positives and {} negatives ({} and {} collected)", set->round, sequence,
                set->positives(), set->negatives(), schedule_.arrived_positives(), schedule_.arrived_negatives());
     training_set_.publish(std::move(set));
@@ -375,9 +370,8 @@ class BatchLearner : public Stage {
   }
 
   void republish_last_round() {
-    const nlohmann::json& last = rounds_.back();
-    auto set = make_set(last["round"].get<std::uint64_t>(), last["positives"].get<std::uint64_t>(),
-                        last["sequence"].get<std::uint64_t>());
+    const GivenRound& last = rounds_.back();
+    auto set = make_set(last.round, last.positives, last.sequence);
     log_->info("resumed: round {} given out again ({} positives and {} negatives)", set->round, set->positives(),
                set->negatives());
     training_set_.publish(std::move(set));
@@ -462,7 +456,7 @@ class BatchLearner : public Stage {
   std::uint64_t dropped_ = 0;           // held out, but with too little evidence to judge by
   std::array<PortTotals, 4> totals_{};  // initial, positive, negative, file
   std::uint64_t ignored_ = 0, last_sequence_ = 0, skipped_replayed_ = 0;
-  nlohmann::json rounds_ = nlohmann::json::array();
+  std::vector<GivenRound> rounds_;
   // Resumed: the last frame the earlier run learned from (batches up to it are replays).
   std::optional<std::uint64_t> replayed_until_;
   nlohmann::json resumed_;  // null unless resumed

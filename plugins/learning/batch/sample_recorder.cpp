@@ -13,10 +13,17 @@ namespace pnlidar::plugins {
 
 namespace {
 
-// The rounds an earlier run recorded: an array of {round = its index, positives, negatives}.
-nlohmann::json read_rounds(const std::filesystem::path& file) {
+std::uint64_t unsigned_entry(const nlohmann::json& r, const char* key, const std::filesystem::path& file,
+                             std::size_t i) {
+  if (!r.is_object() || !r.contains(key) || !r[key].is_number_unsigned())
+    throw std::runtime_error(fmt::format("{}: entry {} has no unsigned integer '{}'", file.string(), i, key));
+  return r[key].get<std::uint64_t>();
+}
+
+// The rounds an earlier run recorded, 0, 1, 2, ... in order.
+std::vector<GivenRound> read_rounds(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
-  if (!in) return nlohmann::json::array();  // no round was given out
+  if (!in) return {};  // no round was given out
   nlohmann::json rounds;
   try {
     rounds = nlohmann::json::parse(in);
@@ -24,19 +31,34 @@ nlohmann::json read_rounds(const std::filesystem::path& file) {
     throw std::runtime_error(fmt::format("{}: not a rounds file ({})", file.string(), e.what()));
   }
   if (!rounds.is_array()) throw std::runtime_error(file.string() + ": not a rounds file (a JSON array)");
+  std::vector<GivenRound> out;
   for (std::size_t i = 0; i < rounds.size(); ++i) {
     const auto& r = rounds[i];
-    for (const char* key : {"round", "positives", "negatives"})
-      if (!r.is_object() || !r.contains(key) || !r[key].is_number_unsigned())
-        throw std::runtime_error(fmt::format("{}: entry {} has no unsigned integer '{}'", file.string(), i, key));
-    if (r["round"].get<std::uint64_t>() != i)
+    GivenRound g;
+    g.round = unsigned_entry(r, "round", file, i);
+    g.sequence = unsigned_entry(r, "sequence", file, i);
+    g.positives = unsigned_entry(r, "positives", file, i);
+    g.negatives = unsigned_entry(r, "negatives", file, i);
+    g.rows = unsigned_entry(r, "rows", file, i);
+    if (g.round != i)
       throw std::runtime_error(fmt::format("{}: entry {} is round {}; rounds must be 0, 1, 2, ...", file.string(), i,
-                                           r["round"].get<std::uint64_t>()));
+                                           g.round));
+    out.push_back(g);
   }
-  return rounds;
+  return out;
 }
 
 }  // namespace
+
+nlohmann::json GivenRound::to_json() const {
+  return {{"round", round}, {"sequence", sequence}, {"positives", positives}, {"negatives", negatives}, {"rows", rows}};
+}
+
+nlohmann::json to_json(const std::vector<GivenRound>& rounds) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const GivenRound& r : rounds) out.push_back(r.to_json());
+  return out;
+}
 
 void SampleRecorder::name_files(const std::filesystem::path& dir, const std::string& stage) {
   std::error_code ec;
@@ -59,7 +81,7 @@ void SampleRecorder::start(const std::filesystem::path& dir, const std::string& 
   std::filesystem::remove(sample_files::sidecar_path(samples_path_), ec);  // written again once the features are known
   open_streams(std::ios::trunc);
   append("", sample_files::origins_header());
-  write_rounds(nlohmann::json::array());
+  write_rounds({});
 }
 
 RecordedRun SampleRecorder::resume(const std::filesystem::path& dir, const std::string& stage) {
@@ -103,8 +125,8 @@ void SampleRecorder::append(std::string_view rows, std::string_view origins) {
   }
 }
 
-void SampleRecorder::write_rounds(const nlohmann::json& rounds) const {
-  if (!rounds_path_.empty()) write_file_atomically(rounds_path_, rounds.dump(2) + "\n");
+void SampleRecorder::write_rounds(const std::vector<GivenRound>& rounds) const {
+  if (!rounds_path_.empty()) write_file_atomically(rounds_path_, to_json(rounds).dump(2) + "\n");
 }
 
 void SampleRecorder::close() {

@@ -10,16 +10,27 @@
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "pnlidar/learning/sample_files.h"
 
 namespace pnlidar::plugins {
 
+// One round given out: its number, the frame it was given at, and its set.
+struct GivenRound {
+  std::uint64_t round = 0;
+  std::uint64_t sequence = 0;  // the frame's header.sequence
+  std::uint64_t positives = 0, negatives = 0, rows = 0;
+
+  nlohmann::json to_json() const;
+};
+nlohmann::json to_json(const std::vector<GivenRound>& rounds);
+
 // What an earlier run in the same folder left.
 struct RecordedRun {
   bool found = false;  // there was a sample file to read back
   sample_files::Recorded recorded;
-  nlohmann::json rounds = nlohmann::json::array();  // [{round, sequence, positives, negatives, rows}]
+  std::vector<GivenRound> rounds;
 };
 
 class SampleRecorder {
@@ -38,7 +49,7 @@ class SampleRecorder {
   void write_sidecar(const sample_files::Sidecar& about) const;
   // Appends one frame's rows and their origins (lines of the two files, in the same order).
   void append(std::string_view rows, std::string_view origins);
-  void write_rounds(const nlohmann::json& rounds) const;
+  void write_rounds(const std::vector<GivenRound>& rounds) const;
   void close();
 
  private:

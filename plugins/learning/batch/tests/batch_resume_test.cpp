@@ -158,18 +158,28 @@ TEST(BatchLearnerResume, ResumingAnEmptyFolderStartsAfreshAndBadRoundsAreRefused
   }
   EXPECT_EQ(sample_files::read(dir / "samples/learner.libsvm").rows(), 3u);
   // A rounds file that used more samples than were recorded cannot be continued.
-  dir.write("samples/learner_rounds.json", R"([{"round": 0, "positives": 9, "negatives": 9}])");
-  Learner l(kRules, dir.path(), true);
-  try {
-    l.executor->open();
-    FAIL() << "expected the open to fail";
-  } catch (const ConfigError& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find((dir / "samples/learner_rounds.json").string() + " does not fit " +
-                       (dir / "samples/learner.libsvm").string() + ": the last round used 9 samples"),
-              std::string::npos)
-        << msg;
-  }
+  dir.write("samples/learner_rounds.json",
+            R"([{"round": 0, "sequence": 1, "positives": 9, "negatives": 9, "rows": 18}])");
+  const auto open_error = [&] {
+    Learner l(kRules, dir.path(), true);
+    try {
+      l.executor->open();
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(opened)");
+  };
+  EXPECT_NE(open_error().find((dir / "samples/learner_rounds.json").string() + " does not fit " +
+                              (dir / "samples/learner.libsvm").string() + ": the last round used 9 samples"),
+            std::string::npos)
+      << open_error();
+  // Every field of a round is checked when the file is read, naming the file and the entry
+  // (a missing sequence once surfaced later as a JSON library error naming nothing).
+  dir.write("samples/learner_rounds.json", R"([{"round": 0, "positives": 1, "negatives": 1, "rows": 2}])");
+  EXPECT_NE(open_error().find((dir / "samples/learner_rounds.json").string() +
+                              ": entry 0 has no unsigned integer 'sequence'"),
+            std::string::npos)
+      << open_error();
 }
 
 }  // namespace
