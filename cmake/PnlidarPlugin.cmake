@@ -128,7 +128,7 @@ endfunction()
 # A GoogleTest executable for a plugin's stages, run through ctest. It loads the plugin the
 # way a pipeline does (the built-in folder), so it depends on the plugin being built first.
 function(pnlidar_add_plugin_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "PLUGIN" "SOURCES;LIBRARIES")
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "PLUGIN" "SOURCES;LIBRARIES;USES")
   if(NOT ARG_SOURCES OR NOT ARG_PLUGIN)
     message(FATAL_ERROR "pnlidar_add_plugin_test(${name}): PLUGIN and SOURCES are required")
   endif()
@@ -138,7 +138,34 @@ function(pnlidar_add_plugin_test name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE pnlidar::framework GTest::gtest_main ${ARG_LIBRARIES})
   add_dependencies(${name} pnlidar_${ARG_PLUGIN})
+  if(ARG_USES)
+    pnlidar_test_uses_plugins(${name} ${ARG_USES})
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# pnlidar_test_uses_plugins(<test target> <plugin>...)
+#
+# The test loads other plugins at run time too (e.g. io_simulator, filters_ground_z): each is
+# built before the test if it is built at all; a test must skip when one is left out. The
+# plugin folders configure in any order, so the dependencies are added once all of them have
+# (pnlidar_add_test_plugin_uses, called by the top-level CMakeLists after plugins/).
+function(pnlidar_test_uses_plugins test)
+  foreach(plugin IN LISTS ARGN)
+    set_property(GLOBAL APPEND PROPERTY PNLIDAR_TEST_PLUGIN_USES "${test}=pnlidar_${plugin}")
+  endforeach()
+endfunction()
+
+function(pnlidar_add_test_plugin_uses)
+  get_property(uses GLOBAL PROPERTY PNLIDAR_TEST_PLUGIN_USES)
+  foreach(use IN LISTS uses)
+    string(REPLACE "=" ";" pair "${use}")
+    list(GET pair 0 test)
+    list(GET pair 1 plugin)
+    if(TARGET ${test} AND TARGET ${plugin})
+      add_dependencies(${test} ${plugin})
+    endif()
+  endforeach()
 endfunction()
 
 # pnlidar_core_library(<target>)

@@ -42,9 +42,7 @@ if(PNLIDAR_BUILD_TESTS)
   gtest_discover_tests(depth_core_test DISCOVERY_TIMEOUT 60)
 
   # The stage through the harness, loading the built plugin; real VLP-16 data if present.
-  pnlidar_add_plugin_test(depth_stage_test PLUGIN clustering_depth SOURCES tests/depth_stage_test.cpp)
+  # The real-data test reads its PCD with sources.pcd.
+  pnlidar_add_plugin_test(depth_stage_test PLUGIN clustering_depth SOURCES tests/depth_stage_test.cpp USES io_pcd)
   target_compile_definitions(depth_stage_test PRIVATE PNLIDAR_SHARED_DATA_DIR="${_shared_data}")
-  # The real-data test reads its PCD with sources.pcd (plugins/io/pcd, configured later).
-  cmake_language(DEFER DIRECTORY "${PROJECT_SOURCE_DIR}" CALL cmake_language EVAL CODE
-    "if(TARGET pnlidar_io_pcd)\n add_dependencies(depth_stage_test pnlidar_io_pcd)\nendif()")
 endif()

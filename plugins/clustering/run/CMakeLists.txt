@@ -22,9 +22,7 @@ if(PNLIDAR_BUILD_TESTS)
     PNLIDAR_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/pipelines/scenarios")
   gtest_discover_tests(run_core_test DISCOVERY_TIMEOUT 60)
 
-  pnlidar_add_plugin_test(run_stage_test PLUGIN clustering_run SOURCES tests/run_stage_test.cpp)
+  # The real-data test reads its PCD with sources.pcd.
+  pnlidar_add_plugin_test(run_stage_test PLUGIN clustering_run SOURCES tests/run_stage_test.cpp USES io_pcd)
   target_compile_definitions(run_stage_test PRIVATE PNLIDAR_SHARED_DATA_DIR="${_shared_data}")
-  # The real-data test reads its PCD with sources.pcd (plugins/io/pcd, configured later).
-  cmake_language(DEFER DIRECTORY "${PROJECT_SOURCE_DIR}" CALL cmake_language EVAL CODE
-    "if(TARGET pnlidar_io_pcd)\n add_dependencies(run_stage_test pnlidar_io_pcd)\nendif()")
 endif()

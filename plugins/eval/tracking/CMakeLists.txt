@@ -13,12 +13,10 @@ if(PNLIDAR_BUILD_TESTS)
   target_link_libraries(tracking_core_test PRIVATE pnlidar_tracking_score GTest::gtest_main)
   gtest_discover_tests(tracking_core_test DISCOVERY_TIMEOUT 60)
 
+  # The simulated-robot test renders scans with sources.simulator.
   pnlidar_add_plugin_test(tracking_eval_test PLUGIN eval_tracking
                           SOURCES tests/tracking_stage_test.cpp tests/simulated_tracking_test.cpp
-                          LIBRARIES pnlidar_tracking_score)
+                          LIBRARIES pnlidar_tracking_score USES io_simulator)
   target_compile_definitions(tracking_eval_test PRIVATE
     PNLIDAR_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/pipelines/scenarios")
-  # The simulated-robot test renders scans with sources.simulator (plugins/io, configured later).
-  cmake_language(DEFER DIRECTORY "${PROJECT_SOURCE_DIR}" CALL cmake_language EVAL CODE
-    "if(TARGET pnlidar_io_simulator)\n add_dependencies(tracking_eval_test pnlidar_io_simulator)\nendif()")
 endif()

@@ -15,15 +15,9 @@ if(PNLIDAR_BUILD_TESTS)
   set(_truth_fixture_dir "${CMAKE_CURRENT_BINARY_DIR}/fixture_plugins")
   pnlidar_add_plugin(experts_truth_fixture SOURCES tests/fixture_stages.cpp
                      OUTPUT_DIRECTORY "${_truth_fixture_dir}" NO_INSTALL)
-  pnlidar_add_plugin_test(truth_expert_stage_test PLUGIN experts_truth SOURCES tests/truth_stage_test.cpp)
+  pnlidar_add_plugin_test(truth_expert_stage_test PLUGIN experts_truth SOURCES tests/truth_stage_test.cpp
+                          USES io_simulator)
   add_dependencies(truth_expert_stage_test pnlidar_experts_truth_fixture)
-  # The simulator's plugin folder comes later in the sorted plugin list: link it at the end.
-  function(_truth_expert_test_needs_simulator)
-    if(TARGET pnlidar_io_simulator)
-      add_dependencies(truth_expert_stage_test pnlidar_io_simulator)
-    endif()
-  endfunction()
-  cmake_language(DEFER DIRECTORY "${PROJECT_SOURCE_DIR}" CALL _truth_expert_test_needs_simulator)
   target_compile_definitions(truth_expert_stage_test PRIVATE
     PNLIDAR_TRUTH_FIXTURE_DIR="${_truth_fixture_dir}"
     PNLIDAR_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/pipelines/scenarios")

@@ -21,11 +21,10 @@ if(PNLIDAR_BUILD_TESTS)
   target_link_libraries(ground_angle_core_test PRIVATE pnlidar_ground_angle_core GTest::gtest_main)
   gtest_discover_tests(ground_angle_core_test DISCOVERY_TIMEOUT 60)
 
-  pnlidar_add_plugin_test(ground_angle_stage_test PLUGIN filters_ground_angle SOURCES tests/ground_angle_stage_test.cpp LIBRARIES pnlidar::simulator_testing)
+  # The chain test uses filters.ground_z and the real-data test sources.pcd.
+  pnlidar_add_plugin_test(ground_angle_stage_test PLUGIN filters_ground_angle SOURCES tests/ground_angle_stage_test.cpp
+    LIBRARIES pnlidar::simulator_testing USES filters_ground_z io_pcd)
   target_compile_definitions(ground_angle_stage_test PRIVATE
     PNLIDAR_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/pipelines/scenarios"
     PNLIDAR_SHARED_DATA_DIR="${_shared_data}")
-  # The chain test uses filters.ground_z and the real-data test sources.pcd, both configured later.
-  cmake_language(DEFER DIRECTORY "${PROJECT_SOURCE_DIR}" CALL cmake_language EVAL CODE
-    "foreach(_t pnlidar_filters_ground_z pnlidar_io_pcd)\n if(TARGET \${_t})\n  add_dependencies(ground_angle_stage_test \${_t})\n endif()\nendforeach()")
 endif()

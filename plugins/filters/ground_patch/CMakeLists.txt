@@ -11,11 +11,9 @@ if(PNLIDAR_BUILD_TESTS)
   target_link_libraries(ground_patch_core_test PRIVATE pnlidar_ground_patch_core GTest::gtest_main)
   gtest_discover_tests(ground_patch_core_test DISCOVERY_TIMEOUT 60)
 
+  # The chain test uses filters.ground_z.
   pnlidar_add_plugin_test(ground_patch_stage_test PLUGIN filters_ground_patch SOURCES tests/ground_patch_stage_test.cpp
-    LIBRARIES pnlidar::simulator_testing)
+    LIBRARIES pnlidar::simulator_testing USES filters_ground_z)
   target_compile_definitions(ground_patch_stage_test PRIVATE
     PNLIDAR_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/pipelines/scenarios")
-  # The chain test uses filters.ground_z, configured in the same folder pass (or later).
-  cmake_language(DEFER DIRECTORY "${PROJECT_SOURCE_DIR}" CALL cmake_language EVAL CODE
-    "if(TARGET pnlidar_filters_ground_z)\n add_dependencies(ground_patch_stage_test pnlidar_filters_ground_z)\nendif()")
 endif()

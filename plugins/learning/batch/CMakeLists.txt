@@ -33,18 +33,11 @@ if(PNLIDAR_BUILD_TESTS)
   add_dependencies(batch_learning_stage_test pnlidar_learning_batch_fixture)
   target_compile_definitions(batch_learning_stage_test PRIVATE PNLIDAR_BATCH_FIXTURE_DIR="${_batch_fixture_dir}")
 
-  # A whole learning pipeline stopped and resumed: needs the plugins of its other stages, built
-  # from folders that come later in the sorted plugin list (linked at the end; skips without them).
-  pnlidar_add_plugin_test(batch_learning_pipeline_test PLUGIN learning_batch SOURCES tests/resume_pipeline_test.cpp)
+  # A whole learning pipeline stopped and resumed: needs the plugins of its other stages (built
+  # before it when they are built at all; it skips without them).
+  pnlidar_add_plugin_test(batch_learning_pipeline_test PLUGIN learning_batch SOURCES tests/resume_pipeline_test.cpp
+    USES io_simulator filters_ground_z clustering_adaptive filters_human_size features_cluster experts_truth
+         classifiers_svm)
   target_compile_definitions(batch_learning_pipeline_test PRIVATE
     PNLIDAR_LEARNING_PIPELINE="${CMAKE_CURRENT_SOURCE_DIR}/tests/learning_pipeline.yaml")
-  function(_batch_pipeline_test_needs_plugins)
-    foreach(_plugin io_simulator filters_ground_z clustering_adaptive filters_human_size features_cluster
-                    experts_truth classifiers_svm)
-      if(TARGET pnlidar_${_plugin})
-        add_dependencies(batch_learning_pipeline_test pnlidar_${_plugin})
-      endif()
-    endforeach()
-  endfunction()
-  cmake_language(DEFER DIRECTORY "${PROJECT_SOURCE_DIR}" CALL _batch_pipeline_test_needs_plugins)
 endif()

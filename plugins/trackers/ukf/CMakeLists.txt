@@ -29,17 +29,10 @@ if(PNLIDAR_BUILD_TESTS)
 
   pnlidar_add_plugin_test(ukf_tracker_stage_test PLUGIN trackers_ukf SOURCES tests/ukf_tracker_stage_test.cpp)
 
-  # The tracker between the simulator's segmentation and eval.tracking (plugins configured
-  # later: the dependencies are added once every target exists). Skips when one is left out.
-  pnlidar_add_plugin_test(ukf_tracking_pipeline_test PLUGIN trackers_ukf SOURCES tests/tracking_pipeline_test.cpp)
+  # The tracker between the simulator's segmentation and eval.tracking (the plugins it USES
+  # are built before it when they are built at all; it skips when one is left out).
+  pnlidar_add_plugin_test(ukf_tracking_pipeline_test PLUGIN trackers_ukf SOURCES tests/tracking_pipeline_test.cpp
+    USES io_simulator filters_ground_z clustering_adaptive filters_human_size eval_tracking)
   target_compile_definitions(ukf_tracking_pipeline_test PRIVATE
     PNLIDAR_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/pipelines/scenarios")
-  cmake_language(DEFER DIRECTORY "${PROJECT_SOURCE_DIR}" CALL cmake_language EVAL CODE [[
-    foreach(_plugin pnlidar_io_simulator pnlidar_filters_ground_z pnlidar_clustering_adaptive
-                    pnlidar_filters_human_size pnlidar_eval_tracking)
-      if(TARGET ${_plugin})
-        add_dependencies(ukf_tracking_pipeline_test ${_plugin})
-      endif()
-    endforeach()
-  ]])
 endif()
