@@ -1,4 +1,5 @@
 # classifiers.random_trees: OpenCV's random forest on the shared classifier stage.
+pnlidar_require_opencv(core ml)
 add_library(pnlidar_random_trees_core STATIC core/random_forest.cpp core/forest_checks.cpp core/forest_text.cpp)
 add_library(pnlidar::random_trees_core ALIAS pnlidar_random_trees_core)
 target_include_directories(pnlidar_random_trees_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -1,4 +1,5 @@
 # classifiers.svm: LIBSVM training, dense RBF prediction.
+pnlidar_require_libsvm()
 add_library(pnlidar_svm_core STATIC core/libsvm_training.cpp core/dense_rbf_svm.cpp)
 add_library(pnlidar::svm_core ALIAS pnlidar_svm_core)
 target_include_directories(pnlidar_svm_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -1,4 +1,5 @@
 # eval.classification: detections scored against labelled boxes (paper Sec. 7.3.1).
+pnlidar_require_opencv(imgproc imgcodecs)
 
 # The scoring core, framework-free; other plugins (a learner's held-out evaluation) link it
 # as pnlidar::classification_score.

@@ -1,7 +1,6 @@
 # sinks.bev: bird's-eye pictures of a pipeline. The core draws with OpenCV (imgproc); the
 # stage writes PNGs (imgcodecs) and, where Debian's libopencv-videoio-dev is installed, MP4s.
-
-include(PnlidarMachineLearning)  # pnlidar::opencv_imgproc, pnlidar::opencv_imgcodecs
+pnlidar_require_opencv(imgproc imgcodecs)
 
 add_library(pnlidar_bev_core STATIC core/bev_renderer.cpp core/scene_file.cpp)
 target_include_directories(pnlidar_bev_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
