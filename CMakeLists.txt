@@ -48,6 +48,7 @@ endif()
 
 add_subdirectory(framework)
 add_subdirectory(tools/pnlidar)
+add_subdirectory(libs)
 add_subdirectory(plugins)
 pnlidar_add_test_plugin_uses()
 if(PNLIDAR_ROS_FOUND)

@@ -4,7 +4,7 @@
 #   pnlidar::classifier_common   the stage both families are built on (ports, resources,
 #                                training rounds, model files) and their model base class
 #   pnlidar::classifier_testing  synthetic labelled samples for tests and benchmarks
-# Samples files (`training_samples`) are pnlidar::sample_files, from plugins/learning/batch.
+# Samples files (`training_samples`) are pnlidar::sample_files (libs/sample_files).
 
 
 add_library(pnlidar_classifier_core STATIC

@@ -1,13 +1,6 @@
 # learning.batch: gathers labelled samples, publishes a training set per round (Algorithm 1).
 
-# LIBSVM-format sample files with a JSON sidecar: the one implementation, which
-# plugins/classifiers/common links too (training_samples, its test helper).
-add_library(pnlidar_sample_files STATIC core/src/sample_files.cpp core/src/origins.cpp)
-add_library(pnlidar::sample_files ALIAS pnlidar_sample_files)
-target_include_directories(pnlidar_sample_files PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core/include")
-target_link_libraries(pnlidar_sample_files PRIVATE nlohmann_json::nlohmann_json)
-pnlidar_core_library(pnlidar_sample_files)
-
+# The sample files themselves are libs/sample_files (pnlidar::sample_files).
 add_library(pnlidar_batch_learning_core STATIC core/round_schedule.cpp)
 target_include_directories(pnlidar_batch_learning_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 pnlidar_core_library(pnlidar_batch_learning_core)
@@ -16,8 +9,7 @@ pnlidar_add_plugin(learning_batch SOURCES batch_stage.cpp sample_recorder.cpp
                    LIBRARIES pnlidar_batch_learning_core pnlidar::sample_files)
 
 if(PNLIDAR_BUILD_TESTS)
-  add_executable(batch_learning_core_test tests/round_schedule_test.cpp tests/sample_files_test.cpp
-                 tests/recorded_samples_test.cpp)
+  add_executable(batch_learning_core_test tests/round_schedule_test.cpp)
   target_link_libraries(batch_learning_core_test PRIVATE pnlidar_batch_learning_core pnlidar::sample_files
                         GTest::gtest_main)
   gtest_discover_tests(batch_learning_core_test DISCOVERY_TIMEOUT 60)
