@@ -34,6 +34,11 @@ set(_clustering_shared_data "${PROJECT_SOURCE_DIR}/../shared/data")
 cmake_path(NORMAL_PATH _clustering_shared_data)
 
 if(PNLIDAR_BUILD_TESTS)
+  # Simulated test scenes for the range-image clusterers (clustering.depth, clustering.run).
+  add_library(pnlidar_range_image_testing INTERFACE)
+  target_include_directories(pnlidar_range_image_testing INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/testing")
+  target_link_libraries(pnlidar_range_image_testing INTERFACE pnlidar::simulator_core)
+
   # The cores alone: ring radii, hand-made clouds, both implementations against a
   # brute-force pair check.
   add_executable(clustering_core_test tests/core_test.cpp tests/test_clouds.cpp)

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "core/depth_clusterer.h"
-#include "core/range_image.h"
+#include "pnlidar/range_image/range_image.h"
 #include "pnlidar/plugin.h"
 #include "range_image_stage.h"
 #include "pnlidar/types/clusters.h"

@@ -1,16 +1,13 @@
-# clustering.run: Zermas et al. Scan Line Run clustering. Builds on the range image of
-# clustering.depth's core (pnlidar::range_image, configured before this folder).
-if(NOT TARGET pnlidar::range_image)
-  message(FATAL_ERROR "plugins/clustering/run needs plugins/clustering/depth (its range-image core); "
-                      "disable both or neither")
-endif()
+# clustering.run: Zermas et al. Scan Line Run clustering, on the range image of
+# libs/range_image.
 
 add_library(pnlidar_run_core STATIC core/scan_line_run.cpp)
 target_include_directories(pnlidar_run_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core")
 target_link_libraries(pnlidar_run_core PUBLIC pnlidar::range_image)
 pnlidar_core_library(pnlidar_run_core)
 
-pnlidar_add_plugin(clustering_run SOURCES run_stage.cpp LIBRARIES pnlidar_run_core pnlidar::range_image_stage)
+pnlidar_add_plugin(clustering_run SOURCES run_stage.cpp LIBRARIES pnlidar_run_core
+  INCLUDES "${CMAKE_CURRENT_SOURCE_DIR}/../common/adapter")
 
 if(PNLIDAR_BUILD_TESTS)
   set(_shared_data "${PROJECT_SOURCE_DIR}/../shared/data")

@@ -9,7 +9,7 @@
 #include "range_image_stage.h"
 #include "pnlidar/types/clusters.h"
 #include "pnlidar/types/point_cloud.h"
-#include "range_image.h"
+#include "pnlidar/range_image/range_image.h"
 
 namespace pnlidar::plugins {
 

@@ -1,9 +1,5 @@
-# filters.ground_angle: Bogoslavskyi & Stachniss range-image ground removal. Builds on the
-# range image of clustering.depth's core (pnlidar::range_image, configured before this folder).
-if(NOT TARGET pnlidar::range_image)
-  message(FATAL_ERROR "plugins/filters/ground_angle needs plugins/clustering/depth (its range-image core); "
-                      "disable both or neither")
-endif()
+# filters.ground_angle: Bogoslavskyi & Stachniss range-image ground removal, on the range
+# image of libs/range_image.
 
 add_library(pnlidar_ground_angle_core STATIC core/angle_ground.cpp)
 target_include_directories(pnlidar_ground_angle_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core")

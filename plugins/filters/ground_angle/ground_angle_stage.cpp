@@ -7,7 +7,7 @@
 #include "core/angle_ground.h"
 #include "pnlidar/plugin.h"
 #include "pnlidar/types/point_cloud.h"
-#include "range_image.h"
+#include "pnlidar/range_image/range_image.h"
 
 namespace pnlidar::plugins {
 

@@ -13,8 +13,8 @@
 #include <span>
 #include <vector>
 
-#include "cluster_assembly.h"
-#include "range_image.h"
+#include "pnlidar/range_image/cluster_assembly.h"
+#include "pnlidar/range_image/range_image.h"
 
 namespace pnlidar::seg {
 

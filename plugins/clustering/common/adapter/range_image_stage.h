@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "cluster_assembly.h"
-#include "range_image.h"
+#include "pnlidar/range_image/cluster_assembly.h"
+#include "pnlidar/range_image/range_image.h"
 #include "pnlidar/stage.h"
 #include "pnlidar/types/clusters.h"
 #include "pnlidar/types/point_cloud.h"

@@ -1,4 +1,4 @@
-#include "range_image.h"
+#include "pnlidar/range_image/range_image.h"
 
 #include <algorithm>
 #include <limits>

@@ -1,4 +1,4 @@
-#include "cluster_assembly.h"
+#include "pnlidar/range_image/cluster_assembly.h"
 
 namespace pnlidar::seg {
 

@@ -5,8 +5,8 @@
 #include <limits>
 #include <vector>
 
-#include "cluster_assembly.h"
-#include "range_image.h"
+#include "pnlidar/range_image/cluster_assembly.h"
+#include "pnlidar/range_image/range_image.h"
 
 namespace pnlidar::seg {
 namespace {
