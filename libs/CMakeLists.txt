@@ -2,5 +2,6 @@
 # with its own tests. A plugin links these and the framework's public headers, never another
 # plugin's folder (tests/architecture checks it). Every folder here is built, whichever
 # plugins are disabled.
+add_subdirectory(assignment)
 add_subdirectory(range_image)
 add_subdirectory(sample_files)

@@ -1,6 +1,5 @@
 # eval.tracking: CLEAR MOT scores of a tracker against the ground truth.
-# The Hungarian matching is pnlidar::assignment (plugins/trackers/common, configured later:
-# CMake resolves the target when it generates).
+# The Hungarian matching is pnlidar::assignment (libs/assignment).
 add_library(pnlidar_tracking_score STATIC core/clear_mot.cpp)
 target_include_directories(pnlidar_tracking_score PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(pnlidar_tracking_score PUBLIC pnlidar::assignment)

@@ -1,7 +1,7 @@
 # trackers.ukf: multi-target UKF / Kalman tracker with global nearest neighbour association
 # (paper Sec. 4.2). The core is plain C++ and Eigen, tested alone; the benchmarks in
 # bench/trackers link it through pnlidar::ukf_tracker_core. The Hungarian and greedy solvers
-# are pnlidar::assignment (plugins/trackers/common), shared with eval.tracking.
+# are pnlidar::assignment (libs/assignment), shared with eval.tracking.
 add_library(pnlidar_ukf_tracker_core STATIC
   core/estimators.cpp
   core/multi_target_tracker.cpp

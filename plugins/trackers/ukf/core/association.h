@@ -2,7 +2,7 @@
 
 // Global nearest neighbour association for the tracker: the gate on the squared
 // Mahalanobis distance, and the solver the configuration chooses. The solvers themselves
-// (pnlidar::assignment, plugins/trackers/common) treat a +inf cost as outside the gate.
+// (pnlidar::assignment, libs/assignment) treat a +inf cost as outside the gate.
 
 #include <cmath>
 #include <cstddef>

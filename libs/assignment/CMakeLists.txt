@@ -1,5 +1,5 @@
 # The assignment solvers shared by trackers.ukf (track-observation association) and
-# eval.tracking (CLEAR MOT matching). Not a plugin: one static library, plain C++20.
+# eval.tracking (CLEAR MOT matching): one static library, plain C++20.
 add_library(pnlidar_assignment STATIC src/assignment.cpp)
 add_library(pnlidar::assignment ALIAS pnlidar_assignment)
 target_include_directories(pnlidar_assignment PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
