@@ -5,3 +5,4 @@
 add_subdirectory(assignment)
 add_subdirectory(range_image)
 add_subdirectory(sample_files)
+add_subdirectory(scoring)

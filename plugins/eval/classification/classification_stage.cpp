@@ -7,14 +7,14 @@
 
 #include <fmt/format.h>
 
-#include "classification_score.h"
+#include "pnlidar/scoring/classification_score.h"
 #include "pnlidar/executor.h"
 #include "pnlidar/plugin.h"
 #include "pnlidar/types/detections.h"
 #include "pnlidar/types/ground_truth.h"
 #include "pr_plot.h"
 #include "scoring_adapter.h"
-#include "truth_rules.h"
+#include "pnlidar/scoring/truth_rules.h"
 
 namespace pnlidar::plugins {
 

@@ -1,7 +1,7 @@
 # eval.learning: online learning analysed per round (paper Sec. 7.2-7.3: Table 5, Fig. 15).
 
 # Framework-free core: true labels and their history, the stability analysis, the held-out set
-# (scored with eval.classification's core, pnlidar::classification_score).
+# (scored with libs/scoring, pnlidar::classification_score).
 add_library(pnlidar_learning_eval_core STATIC
   core/stability.cpp core/cluster_truth.cpp core/round_tally.cpp core/held_out_set.cpp)
 target_include_directories(pnlidar_learning_eval_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core")

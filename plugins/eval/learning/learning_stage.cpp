@@ -25,7 +25,7 @@
 #include "pnlidar/types/model.h"
 #include "pnlidar/types/samples.h"
 #include "scoring_adapter.h"
-#include "truth_rules.h"
+#include "pnlidar/scoring/truth_rules.h"
 
 namespace pnlidar::plugins {
 

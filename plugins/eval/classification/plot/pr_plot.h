@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "precision_recall.h"
+#include "pnlidar/scoring/precision_recall.h"
 
 namespace pnlidar::eval {
 

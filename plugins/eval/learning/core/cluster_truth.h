@@ -9,7 +9,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "classification_score.h"
+#include "pnlidar/scoring/classification_score.h"
 
 namespace pnlidar::eval {
 

@@ -10,7 +10,7 @@
 #include <span>
 #include <vector>
 
-#include "classification_score.h"
+#include "pnlidar/scoring/classification_score.h"
 
 namespace pnlidar::eval {
 

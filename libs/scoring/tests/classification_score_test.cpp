@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "classification_score.h"
+#include "pnlidar/scoring/classification_score.h"
 
 namespace pnlidar::eval {
 namespace {

@@ -1,4 +1,4 @@
-#include "classification_score.h"
+#include "pnlidar/scoring/classification_score.h"
 
 #include <algorithm>
 #include <cmath>

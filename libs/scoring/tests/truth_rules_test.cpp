@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "precision_recall.h"
-#include "truth_rules.h"
+#include "pnlidar/scoring/precision_recall.h"
+#include "pnlidar/scoring/truth_rules.h"
 
 namespace pnlidar::eval {
 namespace {

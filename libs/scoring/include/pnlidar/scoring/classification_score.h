@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "precision_recall.h"
+#include "pnlidar/scoring/precision_recall.h"
 
 namespace pnlidar::eval {
 

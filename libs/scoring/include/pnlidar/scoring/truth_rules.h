@@ -12,7 +12,7 @@
 #include <string_view>
 #include <vector>
 
-#include "classification_score.h"
+#include "pnlidar/scoring/classification_score.h"
 
 namespace pnlidar::eval {
 

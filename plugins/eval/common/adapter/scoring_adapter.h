@@ -9,7 +9,7 @@
 
 #include <fmt/format.h>
 
-#include "classification_score.h"
+#include "pnlidar/scoring/classification_score.h"
 #include "pnlidar/types/detections.h"
 #include "pnlidar/types/ground_truth.h"
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "precision_recall.h"
+#include "pnlidar/scoring/precision_recall.h"
 
 namespace pnlidar::eval {
 namespace {

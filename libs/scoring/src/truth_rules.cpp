@@ -1,4 +1,4 @@
-#include "truth_rules.h"
+#include "pnlidar/scoring/truth_rules.h"
 
 #include <algorithm>
 #include <cmath>

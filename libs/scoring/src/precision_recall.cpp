@@ -1,4 +1,4 @@
-#include "precision_recall.h"
+#include "pnlidar/scoring/precision_recall.h"
 
 #include <fmt/format.h>
 
