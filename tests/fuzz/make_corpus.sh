@@ -157,7 +157,7 @@ say "dictionaries"
 } > "$dict/pipeline_yaml.dict"
 
 {
-  echo "# Simulator scenario keys and names (plugins/io/simulator/core/src/scenario_*.cpp; tests/fuzz/make_corpus.sh)"
+  echo "# Simulator scenario keys and names (libs/sim/src/scenario_*.cpp; tests/fuzz/make_corpus.sh)"
   for w in name description extends frames duration layout_seed idle_motion materials sensor robot room objects \
            people crowds model mount_height rate_hz columns min_range max_range range_noise_sigma dropout_prob \
            pose path speed start_offset repeat odometry_noise translation_per_m rotation_per_rad rotation_per_m \

@@ -1,5 +1,7 @@
-# The framework-free core of pnlidar's built-in LiDAR simulator: scenario parsing, scene and
-# people models, ray casting. Usable on its own or through add_subdirectory().
+# pnlidar's built-in LiDAR simulator, framework-free: scenario parsing, scene and people
+# models, ray casting. sources.simulator is its stage; the tests of several families render
+# their scenes with it (pnlidar::simulator_testing). Usable on its own or through
+# add_subdirectory().
 cmake_minimum_required(VERSION 3.20)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -33,7 +35,9 @@ target_include_directories(pnlidar_simulator_core
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(pnlidar_simulator_core PUBLIC cxx_std_20)
-set_target_properties(pnlidar_simulator_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Linked into the plugin and test programs: position-independent, its symbols private.
+set_target_properties(pnlidar_simulator_core PROPERTIES POSITION_INDEPENDENT_CODE ON
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_link_libraries(pnlidar_simulator_core PUBLIC Eigen3::Eigen PRIVATE ${PNLIDAR_SIM_YAML_TARGET})
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   # No fused multiply-add contraction: the same seed must give the same bits whether or not a
@@ -41,7 +45,7 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(pnlidar_simulator_core PRIVATE -Wall -Wextra -ffp-contract=off)
 endif()
 
-set(PNLIDAR_SIM_SCENARIO_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../../../../pipelines/scenarios")
+set(PNLIDAR_SIM_SCENARIO_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../../pipelines/scenarios")
 cmake_path(NORMAL_PATH PNLIDAR_SIM_SCENARIO_DIR)
 
 if(NOT DEFINED BUILD_TESTING OR BUILD_TESTING)
@@ -62,10 +66,16 @@ if(NOT DEFINED BUILD_TESTING OR BUILD_TESTING)
     )
     # pnlidar/testing/allocation_counter.h is header-only: no framework to link.
     target_include_directories(simulator_core_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src
-                               ${CMAKE_CURRENT_SOURCE_DIR}/../../../../framework/include)
+                               ${CMAKE_CURRENT_SOURCE_DIR}/../../framework/include)
     target_link_libraries(simulator_core_test PRIVATE pnlidar_simulator_core GTest::gtest_main)
     target_compile_definitions(simulator_core_test PRIVATE
       PNLIDAR_SIM_SCENARIO_DIR="${PNLIDAR_SIM_SCENARIO_DIR}")
     gtest_discover_tests(simulator_core_test DISCOVERY_TIMEOUT 30)
   endif()
 endif()
+
+# Test helpers on simulated scans for the plugins' tests (ground-removal rates, ...).
+add_library(pnlidar_simulator_testing INTERFACE)
+add_library(pnlidar::simulator_testing ALIAS pnlidar_simulator_testing)
+target_include_directories(pnlidar_simulator_testing INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/testing")
+target_link_libraries(pnlidar_simulator_testing INTERFACE pnlidar::simulator_core)
