@@ -58,6 +58,20 @@ add_test(NAME cli.disk_faults
                  "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/disk_faults")
 set_tests_properties(cli.disk_faults PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77)
 
+# The layer rule (docs/architecture.md): no plugin folder includes from or links to another.
+# The self-test shows the check catches a breach of each kind.
+add_test(NAME architecture.plugin_boundaries
+         COMMAND python3 "${CMAKE_CURRENT_SOURCE_DIR}/architecture/plugin_boundaries.py" "${PROJECT_SOURCE_DIR}")
+add_test(NAME architecture.plugin_boundaries_self_test
+         COMMAND python3 "${CMAKE_CURRENT_SOURCE_DIR}/architecture/plugin_boundaries.py" --self-test)
+# Every plugin folder can be left out alone: the tree configures and generates without it.
+add_test(NAME architecture.disable_each_plugin
+         COMMAND "${CMAKE_COMMAND}" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}"
+                 "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/disable_each_plugin" "-DGENERATOR=${CMAKE_GENERATOR}"
+                 "-DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}" "-DCXX_COMPILER=${CMAKE_CXX_COMPILER}"
+                 -P "${CMAKE_CURRENT_SOURCE_DIR}/architecture/disable_each_plugin.cmake")
+set_tests_properties(architecture.disable_each_plugin PROPERTIES TIMEOUT 900 LABELS architecture)
+
 # The segmentation report tool on real (short) runs.
 add_test(NAME tools.segmentation_report
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/tools/segmentation_report_test.sh" "$<TARGET_FILE:pnlidar>"
