@@ -11,7 +11,7 @@
 #include "pnlidar/plugin.h"
 #include "pnlidar/types/clusters.h"
 #include "pnlidar/types/ground_truth.h"
-#include "segmentation_score.h"
+#include "core/segmentation_score.h"
 
 namespace pnlidar::plugins {
 

@@ -5,7 +5,7 @@
 #include "pnlidar/plugin.h"
 #include "pnlidar/types/ground_truth.h"
 #include "pnlidar/types/point_cloud.h"
-#include "truth_stats.h"
+#include "core/truth_stats.h"
 
 namespace pnlidar::plugins {
 

@@ -3,7 +3,7 @@
 #include "pnlidar/testing/stage_harness.h"
 #include "pnlidar/types/ground_truth.h"
 #include "pnlidar/types/point_cloud.h"
-#include "truth_stats.h"
+#include "core/truth_stats.h"
 
 namespace pnlidar {
 namespace {
