@@ -69,7 +69,7 @@ pnlidar_fuzz_target(kitti_calib LIBRARIES pnlidar_kitti_core)
 pnlidar_fuzz_target(velodyne_packets LIBRARIES pnlidar_velodyne_core)
 pnlidar_fuzz_target(ros_messages LIBRARIES pnlidar_velodyne_core)
 
-set(_velodyne_io "${PROJECT_SOURCE_DIR}/plugins/io/velodyne/io")
+set(_velodyne_io "${PROJECT_SOURCE_DIR}/plugins/io/velodyne/core")
 find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND)
   pkg_check_modules(PNLIDAR_FUZZ_PCAP QUIET IMPORTED_TARGET libpcap)

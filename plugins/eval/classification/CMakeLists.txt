@@ -5,8 +5,8 @@ pnlidar_require_opencv(imgproc imgcodecs)
 # stage shares with eval.learning are ../common (pnlidar::classification_stage_support).
 
 # The PNG drawing, kept apart so that the core needs no OpenCV.
-add_library(pnlidar_classification_pr_plot STATIC plot/pr_plot.cpp)
-target_include_directories(pnlidar_classification_pr_plot PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/plot")
+add_library(pnlidar_classification_pr_plot STATIC core/pr_plot.cpp)
+target_include_directories(pnlidar_classification_pr_plot PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core")
 target_link_libraries(pnlidar_classification_pr_plot
                       PUBLIC pnlidar::classification_score
                       PRIVATE pnlidar::opencv_imgproc pnlidar::opencv_imgcodecs)

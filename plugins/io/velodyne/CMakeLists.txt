@@ -12,11 +12,11 @@ if(PkgConfig_FOUND)
 endif()
 if(PNLIDAR_PCAP_FOUND)
   pnlidar_add_plugin(io_pcap
-    SOURCES stages/pcap_source.cpp io/velodyne_pcap.cpp
+    SOURCES pcap_source_stage.cpp core/velodyne_pcap.cpp
     LIBRARIES pnlidar_velodyne_stage PkgConfig::PNLIDAR_PCAP)
   if(PNLIDAR_BUILD_TESTS)
     add_executable(velodyne_pcap_test tests/pcap_source_test.cpp tests/pcap_writer.cpp
-                   "${_support}/synthetic_packets.cpp" io/velodyne_pcap.cpp)
+                   "${_support}/synthetic_packets.cpp" core/velodyne_pcap.cpp)
     target_include_directories(velodyne_pcap_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/tests" "${_support}")
     target_link_libraries(velodyne_pcap_test PRIVATE pnlidar::framework pnlidar_velodyne_core
                           PkgConfig::PNLIDAR_PCAP GTest::gtest_main)
@@ -31,7 +31,7 @@ endif()
 # --- sources.rosbag -------------------------------------------------------------------------
 if(TARGET pnlidar_bag_codecs)
   pnlidar_add_plugin(io_rosbag
-    SOURCES stages/rosbag_source.cpp io/ros1_bag.cpp io/ros1_bag_scan.cpp io/ros1_bag_records.cpp
+    SOURCES rosbag_source_stage.cpp core/ros1_bag.cpp core/ros1_bag_scan.cpp core/ros1_bag_records.cpp
     LIBRARIES pnlidar_velodyne_stage pnlidar_bag_codecs)
   # The tests write their bags with librosbag_storage.
   if(PNLIDAR_BUILD_TESTS AND NOT TARGET pnlidar_rosbag_storage)
@@ -45,7 +45,7 @@ if(TARGET pnlidar_bag_codecs)
     add_dependencies(velodyne_rosbag_test pnlidar_io_rosbag)
     if(TARGET pnlidar_io_pcap)
       # The real recording goes into a bag and must read back as sources.pcap reads it.
-      target_sources(velodyne_rosbag_test PRIVATE io/velodyne_pcap.cpp)
+      target_sources(velodyne_rosbag_test PRIVATE core/velodyne_pcap.cpp)
       target_link_libraries(velodyne_rosbag_test PRIVATE PkgConfig::PNLIDAR_PCAP)
       target_compile_definitions(velodyne_rosbag_test PRIVATE PNLIDAR_TEST_WITH_PCAP)
       add_dependencies(velodyne_rosbag_test pnlidar_io_pcap)
