@@ -15,9 +15,9 @@
 #include <map>
 #include <memory>
 
-#include "core/dense_rbf_svm.h"
-#include "core/libsvm_training.h"
-#include "core/random_forest.h"
+#include "pnlidar/classifiers/dense_rbf_svm.h"
+#include "pnlidar/classifiers/libsvm_training.h"
+#include "pnlidar/classifiers/random_forest.h"
 #include "pnlidar/classify/feature_scaling.h"
 #include "synthetic_samples.h"
 

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "bench_timing.h"
-#include "core/cluster_refiner.h"
+#include "pnlidar/clustering/cluster_refiner.h"
 #include "pnlidar/clustering/clusterers.h"
 #include "pnlidar/sim/simulator.hpp"
 

@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "patch_ground.h"
+#include "pnlidar/filters/patch_ground.h"
 #include "atrium_scans.h"
 #include "bench_timing.h"
 #include "pnlidar/sim/simulator.hpp"

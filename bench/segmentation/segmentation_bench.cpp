@@ -21,16 +21,16 @@
 #include <string>
 #include <vector>
 
-#include "angle_ground.h"
-#include "depth_clusterer.h"
-#include "ground_plane_fit.h"
+#include "pnlidar/filters/angle_ground.h"
+#include "pnlidar/clustering/depth_clusterer.h"
+#include "pnlidar/filters/ground_plane_fit.h"
 #include "atrium_scans.h"
 #include "bench_timing.h"
 #include "pnlidar/sim/simulator.hpp"
 #include "pnlidar/testing/stage_harness.h"
 #include "pnlidar/types/clusters.h"
 #include "pnlidar/types/point_cloud.h"
-#include "scan_line_run.h"
+#include "pnlidar/clustering/scan_line_run.h"
 
 namespace {
 

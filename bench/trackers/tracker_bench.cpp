@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "multi_target_tracker.h"
+#include "pnlidar/trackers/multi_target_tracker.h"
 #include "pnlidar/testing/stage_harness.h"
 #include "pnlidar/types/clusters.h"
 #include "pnlidar/types/tracks.h"

@@ -3,7 +3,9 @@
 
 A plugin folder (plugins/<family>/<name>) may include headers from itself, its family's
 common/, libs/ and the framework's public headers, and link libraries defined there; never
-from or to another plugin folder. Exit 0 when the tree keeps the rule, 1 with each breach
+from or to another plugin folder. Code outside plugins/ (benchmarks, fuzz targets, tools, tests)
+reaches a plugin's core only through its public headers (core/include/pnlidar/<family>/, or a
+family common/'s include/ and testing/). Exit 0 when the tree keeps the rule, 1 with each breach
 (file, what it reaches, whose it is).
 
   plugin_boundaries.py <source root>
@@ -64,6 +66,34 @@ def include_breaches(root, folders, headers):
                         yield os.path.relpath(path, root), 'includes "%s"' % header, owners
 
 
+OUTSIDE = ('bench', 'tests', 'tools', 'examples')
+
+
+def public(header):
+    return '/include/pnlidar/' in header or ('/common/' in header and '/testing/' in header)
+
+
+def private_header_breaches(root, headers):
+    allowed_dirs = [os.path.join(root, 'framework'), os.path.join(root, 'libs')]
+    shared = [h for d in allowed_dirs for h in files_under(d, ('.h', '.hpp'))]
+    for top in OUTSIDE:
+        for path in files_under(os.path.join(root, top), ('.h', '.hpp', '.cpp')):
+            with open(path, errors='replace') as text:
+                for line in text:
+                    m = INCLUDE.match(line)
+                    if not m:
+                        continue
+                    header = m.group(1)
+                    tail = '/' + header
+                    if os.path.exists(os.path.join(os.path.dirname(path), header)):
+                        continue
+                    if any(h.endswith(tail) for h in shared):
+                        continue
+                    matches = [(k, h) for k, hs in headers.items() for h in hs if h.endswith(tail)]
+                    if matches and not any(public(h) for _, h in matches):
+                        yield os.path.relpath(path, root), 'includes private "%s"' % header, sorted({k for k, _ in matches})
+
+
 def link_breaches(root, folders):
     defined = {}
     lists = {}
@@ -83,7 +113,8 @@ def link_breaches(root, folders):
 def breaches(root):
     folders = list(plugin_folders(root))
     headers = {k: list(files_under(os.path.join(root, 'plugins', *k), ('.h', '.hpp'))) for k in folders}
-    return list(include_breaches(root, folders, headers)) + list(link_breaches(root, folders))
+    return (list(include_breaches(root, folders, headers)) + list(link_breaches(root, folders))
+            + list(private_header_breaches(root, headers)))
 
 
 def report(root):
@@ -92,7 +123,8 @@ def report(root):
         print('%s: %s, which is in %s' % (where, what, ', '.join('plugins/%s/%s' % o for o in owners)))
     if found:
         print('%d breach(es) of the layer rule: a plugin uses only its own folder, its family\'s common/, '
-              'libs/ and the framework (docs/architecture.md)' % len(found))
+              'libs/ and the framework, and other code uses a plugin\'s core through its public headers '
+              '(core/include/pnlidar/<family>/; docs/architecture.md)' % len(found))
     return 1 if found else 0
 
 
@@ -112,13 +144,16 @@ def self_test():
         write('plugins/a/two/CMakeLists.txt', 'target_link_libraries(t pnlidar_a_common pnlidar_one_core)\n')
         write('plugins/a/two/two.cpp', '#include "pnlidar/stage.h"\n#include "pnlidar/maths/mean.h"\n'
                                        '#include "a_common.h"\n#include "one.h"\n')
+        write('plugins/a/one/core/include/pnlidar/a/one_public.h', '')
+        write('bench/one_bench.cpp', '#include "pnlidar/a/one_public.h"\n#include "one.h"\n')
         found = breaches(root)
         expected = [('plugins/a/two/two.cpp', 'includes "one.h"', [('a', 'one')]),
-                    ('plugins/a/two/CMakeLists.txt', 'links pnlidar_one_core', [('a', 'one')])]
+                    ('plugins/a/two/CMakeLists.txt', 'links pnlidar_one_core', [('a', 'one')]),
+                    ('bench/one_bench.cpp', 'includes private "one.h"', [('a', 'one')])]
         if found != expected:
             print('self-test failed: found %r, expected %r' % (found, expected))
             return 1
-        print('self-test: both breaches found, nothing else')
+        print('self-test: the three breaches found, nothing else')
         return 0
 
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/random_forest.h"
+#include "pnlidar/classifiers/random_forest.h"
 #include "pnlidar/classifiers/classifier_stage.h"
 #include "pnlidar/plugin.h"
 

@@ -2,7 +2,7 @@
 pnlidar_require_libsvm()
 add_library(pnlidar_svm_core STATIC core/libsvm_training.cpp core/dense_rbf_svm.cpp)
 add_library(pnlidar::svm_core ALIAS pnlidar_svm_core)
-target_include_directories(pnlidar_svm_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_include_directories(pnlidar_svm_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core/include")
 target_link_libraries(pnlidar_svm_core PUBLIC pnlidar::classifier_core pnlidar::libsvm Eigen3::Eigen Threads::Threads)
 pnlidar_core_library(pnlidar_svm_core)
 

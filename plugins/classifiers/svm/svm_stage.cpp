@@ -1,5 +1,5 @@
 // classifiers.svm: C-SVC with an RBF kernel and Platt probabilities (LIBSVM), the paper's
-// human classifier (Sec. 5.1), predicted densely (core/dense_rbf_svm.h).
+// human classifier (Sec. 5.1), predicted densely (pnlidar/classifiers/dense_rbf_svm.h).
 
 #include <fmt/format.h>
 
@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "core/dense_rbf_svm.h"
-#include "core/libsvm_training.h"
+#include "pnlidar/classifiers/dense_rbf_svm.h"
+#include "pnlidar/classifiers/libsvm_training.h"
 #include "pnlidar/classifiers/classifier_stage.h"
 #include "pnlidar/classify/balance.h"
 #include "pnlidar/plugin.h"

@@ -5,9 +5,9 @@
 #   pnlidar_clustering_pcl   the PCL reference implementations (PCL private to it)
 
 add_library(pnlidar_clustering_core STATIC
-  src/rings.cpp
-  src/grid_components.cpp
-  src/clusterers.cpp)
+  core/rings.cpp
+  core/grid_components.cpp
+  core/clusterers.cpp)
 add_library(pnlidar::clustering_core ALIAS pnlidar_clustering_core)
 target_include_directories(pnlidar_clustering_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
 # The distance rule must round exactly as FLANN's float code (no fused multiply-add), in the
@@ -23,7 +23,7 @@ foreach(_pcl_unused IN ITEMS VTK OpenNI OpenNI2 libusb)
 endforeach()
 find_package(PCL 1.13 QUIET REQUIRED COMPONENTS common kdtree search segmentation io)
 
-add_library(pnlidar_clustering_pcl STATIC src/pcl_clusterers.cpp)
+add_library(pnlidar_clustering_pcl STATIC core/pcl_clusterers.cpp)
 add_library(pnlidar::clustering_pcl ALIAS pnlidar_clustering_pcl)
 target_link_libraries(pnlidar_clustering_pcl
   PUBLIC pnlidar_clustering_core

@@ -3,7 +3,7 @@
 # core/ is plain C++ (no framework), on the range image of libs/range_image. The stage's
 # framework-side helpers shared with clustering.run are in ../common/adapter.
 add_library(pnlidar_depth_core STATIC core/depth_clusterer.cpp)
-target_include_directories(pnlidar_depth_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core")
+target_include_directories(pnlidar_depth_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core/include")
 target_link_libraries(pnlidar_depth_core PUBLIC pnlidar::range_image)
 pnlidar_core_library(pnlidar_depth_core)
 target_compile_options(pnlidar_depth_core PRIVATE -fno-math-errno -fno-trapping-math)

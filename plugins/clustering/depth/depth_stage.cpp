@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/depth_clusterer.h"
+#include "pnlidar/clustering/depth_clusterer.h"
 #include "pnlidar/range_image/range_image.h"
 #include "pnlidar/plugin.h"
 #include "range_image_stage.h"

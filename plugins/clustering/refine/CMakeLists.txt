@@ -5,7 +5,7 @@ if(NOT TARGET pnlidar::clustering_core)
   return()
 endif()
 add_library(pnlidar_refine_core STATIC core/bev_grid.cpp core/cluster_refiner.cpp core/split.cpp core/join.cpp)
-target_include_directories(pnlidar_refine_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_include_directories(pnlidar_refine_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core/include")
 target_link_libraries(pnlidar_refine_core PUBLIC pnlidar::clustering_core)
 pnlidar_core_library(pnlidar_refine_core)
 

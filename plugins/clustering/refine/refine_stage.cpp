@@ -1,11 +1,11 @@
 // clustering.refine: repairs the clusters of any clusterer. Splits clusters that merge a
 // person with another person, a wall, a car or a trolley; takes floor returns out; joins
-// the pieces of one person. The algorithm is core/cluster_refiner.h; this is its contract.
+// the pieces of one person. The algorithm is pnlidar/clustering/cluster_refiner.h (core/); this is its contract.
 
 #include <string>
 
 #include "cluster_output.h"
-#include "core/cluster_refiner.h"
+#include "pnlidar/clustering/cluster_refiner.h"
 #include "pnlidar/plugin.h"
 
 namespace pnlidar::plugins {

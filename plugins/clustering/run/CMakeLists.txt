@@ -2,7 +2,7 @@
 # libs/range_image.
 
 add_library(pnlidar_run_core STATIC core/scan_line_run.cpp)
-target_include_directories(pnlidar_run_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core")
+target_include_directories(pnlidar_run_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core/include")
 target_link_libraries(pnlidar_run_core PUBLIC pnlidar::range_image)
 pnlidar_core_library(pnlidar_run_core)
 

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/scan_line_run.h"
+#include "pnlidar/clustering/scan_line_run.h"
 #include "pnlidar/plugin.h"
 #include "range_image_stage.h"
 #include "pnlidar/types/clusters.h"

@@ -3,10 +3,10 @@
 # core/ is plain C++ (no framework, no Eigen, no PCL): the library pnlidar::cluster_features_core,
 # which other plugins may link to compute the same rows.
 add_library(pnlidar_cluster_features_core STATIC
-  core/src/feature_set.cpp
-  core/src/cluster_features.cpp
-  core/src/plane_histograms.cpp
-  core/src/slices.cpp)
+  core/feature_set.cpp
+  core/cluster_features.cpp
+  core/plane_histograms.cpp
+  core/slices.cpp)
 add_library(pnlidar::cluster_features_core ALIAS pnlidar_cluster_features_core)
 target_include_directories(pnlidar_cluster_features_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core/include")
 pnlidar_core_library(pnlidar_cluster_features_core)

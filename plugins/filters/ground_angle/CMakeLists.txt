@@ -2,7 +2,7 @@
 # image of libs/range_image.
 
 add_library(pnlidar_ground_angle_core STATIC core/angle_ground.cpp)
-target_include_directories(pnlidar_ground_angle_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core")
+target_include_directories(pnlidar_ground_angle_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core/include")
 target_link_libraries(pnlidar_ground_angle_core PUBLIC pnlidar::range_image)
 target_compile_options(pnlidar_ground_angle_core PRIVATE -Wall -Wextra -fno-math-errno -fno-trapping-math)
 pnlidar_core_library(pnlidar_ground_angle_core)

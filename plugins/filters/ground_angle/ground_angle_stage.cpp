@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/angle_ground.h"
+#include "pnlidar/filters/angle_ground.h"
 #include "pnlidar/plugin.h"
 #include "pnlidar/types/point_cloud.h"
 #include "pnlidar/range_image/range_image.h"

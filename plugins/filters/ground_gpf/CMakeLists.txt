@@ -1,6 +1,6 @@
 # filters.ground_gpf: Zermas et al. Ground Plane Fitting.
 add_library(pnlidar_ground_gpf_core STATIC core/ground_plane_fit.cpp)
-target_include_directories(pnlidar_ground_gpf_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core")
+target_include_directories(pnlidar_ground_gpf_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core/include")
 target_link_libraries(pnlidar_ground_gpf_core PRIVATE Eigen3::Eigen)
 pnlidar_core_library(pnlidar_ground_gpf_core)
 

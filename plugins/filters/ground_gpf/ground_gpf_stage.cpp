@@ -3,7 +3,7 @@
 #include <memory>
 #include <string>
 
-#include "core/ground_plane_fit.h"
+#include "pnlidar/filters/ground_plane_fit.h"
 #include "pnlidar/plugin.h"
 #include "pnlidar/types/point_cloud.h"
 

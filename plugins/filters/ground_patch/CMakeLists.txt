@@ -1,6 +1,6 @@
 # filters.ground_patch: local-plane ground removal on a concentric zone model (Patchwork-style).
 add_library(pnlidar_ground_patch_core STATIC core/patch_ground.cpp)
-target_include_directories(pnlidar_ground_patch_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core")
+target_include_directories(pnlidar_ground_patch_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core/include")
 target_link_libraries(pnlidar_ground_patch_core PRIVATE Eigen3::Eigen)
 pnlidar_core_library(pnlidar_ground_patch_core)
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/patch_ground.h"
+#include "pnlidar/filters/patch_ground.h"
 #include "pnlidar/plugin.h"
 #include "pnlidar/types/point_cloud.h"
 

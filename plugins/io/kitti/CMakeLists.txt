@@ -6,7 +6,7 @@ add_library(pnlidar_kitti_core STATIC
   core/kitti_labels.cpp
   core/kitti_truth.cpp
   core/kitti_velodyne.cpp)
-target_include_directories(pnlidar_kitti_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_include_directories(pnlidar_kitti_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core/include")
 target_link_libraries(pnlidar_kitti_core PUBLIC Eigen3::Eigen PRIVATE pnlidar::io_common)
 pnlidar_core_library(pnlidar_kitti_core)
 
@@ -24,11 +24,15 @@ if(PNLIDAR_BUILD_TESTS)
     tests/kitti_files_test.cpp
     tests/kitti_real_data_test.cpp)
   target_link_libraries(kitti_core_test PRIVATE pnlidar_kitti_core pnlidar::headers GTest::gmock GTest::gtest_main)
+  # The tests also reach the core's private headers (core/...).
+  target_include_directories(kitti_core_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_compile_definitions(kitti_core_test PRIVATE PNLIDAR_SHARED_DATA_DIR="${_shared_data}")
   gtest_discover_tests(kitti_core_test DISCOVERY_TIMEOUT 60)
 
   add_executable(kitti_stage_test tests/kitti_stage_test.cpp)
   target_link_libraries(kitti_stage_test PRIVATE pnlidar::framework pnlidar_kitti_core GTest::gmock GTest::gtest_main)
+  # The tests also reach the core's private headers (core/...).
+  target_include_directories(kitti_stage_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_compile_definitions(kitti_stage_test PRIVATE PNLIDAR_SHARED_DATA_DIR="${_shared_data}")
   add_dependencies(kitti_stage_test pnlidar_io_kitti)
   gtest_discover_tests(kitti_stage_test DISCOVERY_TIMEOUT 60)

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/kitti_calib.h"
+#include "pnlidar/io/kitti_calib.h"
 #include "pnlidar/stage.h"
 
 namespace pnlidar::plugins {

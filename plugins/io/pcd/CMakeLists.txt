@@ -18,7 +18,7 @@ add_library(pnlidar_pcd_core STATIC
   core/pcd_header.cpp
   core/pcd_read.cpp
   core/pcd_write.cpp)
-target_include_directories(pnlidar_pcd_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_include_directories(pnlidar_pcd_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core/include")
 target_link_libraries(pnlidar_pcd_core PRIVATE pcl_io pcl_common pnlidar::io_common)
 pnlidar_core_library(pnlidar_pcd_core)
 
@@ -38,6 +38,8 @@ if(PNLIDAR_BUILD_TESTS)
     tests/pcd_read_write_test.cpp
     tests/pcd_pcl_interop_test.cpp)
   target_link_libraries(pcd_core_test PRIVATE pnlidar_pcd_core pnlidar::headers pcl_io pcl_common GTest::gmock GTest::gtest_main)
+  # The tests also reach the core's private headers (core/...).
+  target_include_directories(pcd_core_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_compile_definitions(pcd_core_test PRIVATE PNLIDAR_SHARED_DATA_DIR="${_shared_data}")
   gtest_discover_tests(pcd_core_test DISCOVERY_TIMEOUT 60)
 

@@ -7,7 +7,7 @@
 
 #include "core/frame_names.h"
 #include "core/lcas_labels.h"
-#include "core/pcd_scan.h"
+#include "pnlidar/io/pcd_scan.h"
 #include "pcd_stages.h"
 #include "pnlidar/executor.h"
 #include "pnlidar/types/ground_truth.h"

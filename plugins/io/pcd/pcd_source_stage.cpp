@@ -6,7 +6,7 @@
 #include "core/frame_names.h"
 #include "core/label_points.h"
 #include "core/lcas_labels.h"
-#include "core/pcd_scan.h"
+#include "pnlidar/io/pcd_scan.h"
 #include "pcd_stages.h"
 #include "pnlidar/types/ground_truth.h"
 #include "pnlidar/types/point_cloud.h"

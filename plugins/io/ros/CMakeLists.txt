@@ -33,7 +33,7 @@ target_link_libraries(pnlidar_ros_live_core PUBLIC pnlidar_ros_messages_core Pkg
 # The Velodyne core's pose track is plain C++17; it is compiled in here, since linking the core
 # would carry its C++20 requirement onto this library.
 set(_velodyne "${PROJECT_SOURCE_DIR}/plugins/io/common/velodyne")
-target_sources(pnlidar_ros_live_core PRIVATE "${_velodyne}/src/pose_track.cpp")
+target_sources(pnlidar_ros_live_core PRIVATE "${_velodyne}/core/pose_track.cpp")
 target_include_directories(pnlidar_ros_live_core PUBLIC "${_velodyne}/include")
 
 pnlidar_add_plugin(io_ros
@@ -55,11 +55,9 @@ if(PNLIDAR_BUILD_TESTS)
   target_link_libraries(ros_cloud_roundtrip_test PRIVATE pnlidar_ros_messages_core pnlidar_velodyne_core
                         GTest::gtest_main)
   gtest_discover_tests(ros_cloud_roundtrip_test DISCOVERY_TIMEOUT 60)
-  add_executable(ros_live_decoder_test tests/live_decoder_test.cpp live_decoder.cpp
-                 "${PNLIDAR_VELODYNE_TEST_SUPPORT_DIR}/synthetic_packets.cpp")
-  target_include_directories(ros_live_decoder_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}"
-                             "${PNLIDAR_VELODYNE_TEST_SUPPORT_DIR}")
-  target_link_libraries(ros_live_decoder_test PRIVATE pnlidar_velodyne_stage pnlidar_ros_messages_core
+  add_executable(ros_live_decoder_test tests/live_decoder_test.cpp live_decoder.cpp)
+  target_include_directories(ros_live_decoder_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(ros_live_decoder_test PRIVATE pnlidar_velodyne_stage pnlidar_velodyne_testing pnlidar_ros_messages_core
                         GTest::gtest_main)
   gtest_discover_tests(ros_live_decoder_test DISCOVERY_TIMEOUT 60)
 endif()

@@ -2,7 +2,7 @@
 
 #include <memory>
 
-#include "core/velodyne_pcap.hpp"
+#include "pnlidar/io/velodyne_pcap.hpp"
 #include "decoding_params.hpp"
 
 namespace pnlidar::plugins::velodyne_io {

@@ -6,7 +6,7 @@
 #include <deque>
 #include <memory>
 
-#include "core/ros1_bag.hpp"
+#include "pnlidar/io/ros1_bag.hpp"
 #include "decoding_params.hpp"
 #include "pnlidar/velodyne/pose_track.hpp"
 #include "pnlidar/velodyne/ros1_messages.hpp"

@@ -9,7 +9,7 @@ add_library(pnlidar_ukf_tracker_core STATIC
   core/person_identity.cpp
   core/track_birth.cpp)
 add_library(pnlidar::ukf_tracker_core ALIAS pnlidar_ukf_tracker_core)
-target_include_directories(pnlidar_ukf_tracker_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core")
+target_include_directories(pnlidar_ukf_tracker_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core/include")
 target_link_libraries(pnlidar_ukf_tracker_core PUBLIC pnlidar::assignment Eigen3::Eigen)
 pnlidar_core_library(pnlidar_ukf_tracker_core)
 
@@ -23,6 +23,8 @@ if(PNLIDAR_BUILD_TESTS)
     tests/person_evidence_test.cpp
     tests/person_identity_test.cpp)
   target_link_libraries(ukf_tracker_core_test PRIVATE pnlidar::ukf_tracker_core GTest::gtest_main)
+  # The tests also reach the core's private headers (core/...).
+  target_include_directories(ukf_tracker_core_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   # The suites (Birth, Gating, Association, ...) are named for what they test; the prefix keeps
   # their ctest names apart from other plugins'.
   gtest_discover_tests(ukf_tracker_core_test TEST_PREFIX "ukf_tracker." DISCOVERY_TIMEOUT 60)

@@ -13,9 +13,9 @@
 
 #include <fmt/format.h>
 
-#include "multi_target_tracker.h"
-#include "person_evidence.h"
-#include "person_identity.h"
+#include "pnlidar/trackers/multi_target_tracker.h"
+#include "core/person_evidence.h"
+#include "core/person_identity.h"
 #include "pnlidar/plugin.h"
 #include "pnlidar/types/clusters.h"
 #include "pnlidar/types/detections.h"

@@ -1,7 +1,7 @@
 // KITTI calibration files (calib/NNNNNN.txt).
 
 #include "fuzz_support.h"
-#include "core/kitti_calib.h"
+#include "pnlidar/io/kitti_calib.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace pnlidar;

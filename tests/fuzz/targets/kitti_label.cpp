@@ -1,7 +1,7 @@
 // KITTI object labels (label_2/NNNNNN.txt).
 
 #include "fuzz_support.h"
-#include "core/kitti_labels.h"
+#include "pnlidar/io/kitti_labels.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace pnlidar;

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "fuzz_support.h"
-#include "core/kitti_velodyne.h"
+#include "pnlidar/io/kitti_velodyne.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace pnlidar;

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "core/dense_rbf_svm.h"
-#include "core/random_forest.h"
+#include "pnlidar/classifiers/dense_rbf_svm.h"
+#include "pnlidar/classifiers/random_forest.h"
 #include "fuzz_support.h"
 #include "pnlidar/classify/model_file.h"
 

@@ -5,7 +5,7 @@
 
 #include "fuzz_support.h"
 #include "pnlidar/velodyne/frame_assembler.hpp"
-#include "velodyne_pcap.hpp"
+#include "pnlidar/io/velodyne_pcap.hpp"
 
 namespace v = pnlidar::velodyne;
 

@@ -4,8 +4,8 @@
 #include <sstream>
 
 #include "fuzz_support.h"
-#include "core/pcd_scan.h"
-#include "core/pcd_header.h"
+#include "pnlidar/io/pcd_scan.h"
+#include "pnlidar/io/pcd_header.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace pnlidar;

@@ -3,7 +3,7 @@
 
 #include "fuzz_support.h"
 #include "pnlidar/velodyne/ros1_messages.hpp"
-#include "ros1_bag.hpp"
+#include "pnlidar/io/ros1_bag.hpp"
 
 namespace v = pnlidar::velodyne;
 

@@ -1,4 +1,4 @@
-#include "random_forest.h"
+#include "pnlidar/classifiers/random_forest.h"
 
 #include "forest_checks.h"
 

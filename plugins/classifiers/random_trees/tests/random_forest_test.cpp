@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/forest_text.h"
-#include "core/random_forest.h"
+#include "pnlidar/classifiers/random_forest.h"
 #include "synthetic_samples.h"
 
 namespace pnlidar::classify {

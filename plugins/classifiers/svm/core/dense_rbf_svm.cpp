@@ -1,4 +1,4 @@
-#include "dense_rbf_svm.h"
+#include "pnlidar/classifiers/dense_rbf_svm.h"
 
 #include <algorithm>
 #include <cmath>

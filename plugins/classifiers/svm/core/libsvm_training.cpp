@@ -1,4 +1,4 @@
-#include "libsvm_training.h"
+#include "pnlidar/classifiers/libsvm_training.h"
 
 #include "pnlidar/classify/average_precision.h"
 

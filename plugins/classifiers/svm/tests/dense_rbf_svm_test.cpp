@@ -6,8 +6,8 @@
 #include <memory>
 #include <random>
 
-#include "core/dense_rbf_svm.h"
-#include "core/libsvm_training.h"
+#include "pnlidar/classifiers/dense_rbf_svm.h"
+#include "pnlidar/classifiers/libsvm_training.h"
 #include "pnlidar/classify/feature_scaling.h"
 #include "synthetic_samples.h"
 

@@ -1,4 +1,4 @@
-// LIBSVM training, cross validation and grid search (core/libsvm_training.h).
+// LIBSVM training, cross validation and grid search (pnlidar/classifiers/libsvm_training.h).
 
 #include <gtest/gtest.h>
 
@@ -8,8 +8,8 @@
 #include <algorithm>
 #include <memory>
 
-#include "core/dense_rbf_svm.h"
-#include "core/libsvm_training.h"
+#include "pnlidar/classifiers/dense_rbf_svm.h"
+#include "pnlidar/classifiers/libsvm_training.h"
 #include "pnlidar/classify/feature_scaling.h"
 #include "synthetic_samples.h"
 

@@ -1,4 +1,4 @@
-#include "depth_clusterer.h"
+#include "pnlidar/clustering/depth_clusterer.h"
 
 #include <stdexcept>
 

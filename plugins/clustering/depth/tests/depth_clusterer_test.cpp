@@ -4,7 +4,7 @@
 #include <random>
 #include <vector>
 
-#include "depth_clusterer.h"
+#include "pnlidar/clustering/depth_clusterer.h"
 #include "sim_scenes.h"
 
 namespace pnlidar::seg {

@@ -1,4 +1,4 @@
-#include "bev_grid.h"
+#include "pnlidar/clustering/bev_grid.h"
 
 #include <algorithm>
 #include <bit>

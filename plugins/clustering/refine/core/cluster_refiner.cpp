@@ -1,4 +1,4 @@
-#include "cluster_refiner.h"
+#include "pnlidar/clustering/cluster_refiner.h"
 
 #include <algorithm>
 #include <cmath>

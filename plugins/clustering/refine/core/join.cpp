@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "cluster_refiner.h"
+#include "pnlidar/clustering/cluster_refiner.h"
 #include "sortable.h"
 
 namespace pnlidar::refine {

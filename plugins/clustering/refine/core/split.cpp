@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "cluster_refiner.h"
+#include "pnlidar/clustering/cluster_refiner.h"
 #include "sortable.h"
 
 namespace pnlidar::refine {

@@ -5,7 +5,7 @@
 #include <limits>
 #include <set>
 
-#include "core/cluster_refiner.h"
+#include "pnlidar/clustering/cluster_refiner.h"
 #include "refine_scenes.h"
 
 namespace pnlidar::refine {

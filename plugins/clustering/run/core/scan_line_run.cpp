@@ -1,4 +1,4 @@
-#include "scan_line_run.h"
+#include "pnlidar/clustering/scan_line_run.h"
 
 #include <stdexcept>
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <vector>
 
-#include "scan_line_run.h"
+#include "pnlidar/clustering/scan_line_run.h"
 #include "sim_scenes.h"
 
 namespace pnlidar::seg {

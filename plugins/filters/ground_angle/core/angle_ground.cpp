@@ -1,4 +1,4 @@
-#include "angle_ground.h"
+#include "pnlidar/filters/angle_ground.h"
 
 #include <cmath>
 #include <stdexcept>

@@ -4,7 +4,7 @@
 #include <numeric>
 #include <vector>
 
-#include "angle_ground.h"
+#include "pnlidar/filters/angle_ground.h"
 
 namespace pnlidar::seg {
 namespace {

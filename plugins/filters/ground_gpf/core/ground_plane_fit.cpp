@@ -1,4 +1,4 @@
-#include "ground_plane_fit.h"
+#include "pnlidar/filters/ground_plane_fit.h"
 
 #include <algorithm>
 #include <cmath>

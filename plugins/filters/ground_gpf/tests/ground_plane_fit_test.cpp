@@ -4,7 +4,7 @@
 #include <random>
 #include <vector>
 
-#include "ground_plane_fit.h"
+#include "pnlidar/filters/ground_plane_fit.h"
 
 namespace pnlidar::seg {
 namespace {

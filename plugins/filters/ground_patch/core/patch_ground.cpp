@@ -1,4 +1,4 @@
-#include "patch_ground.h"
+#include "pnlidar/filters/patch_ground.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,15 +1,15 @@
 # The Velodyne VLP-16 / VLP-32C decoder and ROS 1 message parsing: plain C++ (yaml-cpp for
 # calibration files only), shared by the io plugins that read sensor data.
 add_library(pnlidar_velodyne_core STATIC
-  src/calibration.cpp
-  src/calibration_yaml.cpp
-  src/decoder.cpp
-  src/frame_assembler.cpp
-  src/packet.cpp
-  src/pointcloud2.cpp
-  src/pose_track.cpp
-  src/ros1_messages.cpp
-  src/udp_frame.cpp)
+  core/calibration.cpp
+  core/calibration_yaml.cpp
+  core/decoder.cpp
+  core/frame_assembler.cpp
+  core/packet.cpp
+  core/pointcloud2.cpp
+  core/pose_track.cpp
+  core/ros1_messages.cpp
+  core/udp_frame.cpp)
 target_include_directories(pnlidar_velodyne_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
 pnlidar_core_library(pnlidar_velodyne_core)
 if(TARGET yaml-cpp::yaml-cpp)
@@ -20,13 +20,17 @@ endif()
 
 # The decoding parameters (model, calibration, range, cut, returns) every Velodyne source
 # declares, and the copy of a decoded frame into a PointCloud: stage-side, on the framework.
-add_library(pnlidar_velodyne_stage STATIC stage/decoding_params.cpp)
-target_include_directories(pnlidar_velodyne_stage PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/stage")
+add_library(pnlidar_velodyne_stage STATIC adapter/decoding_params.cpp)
+target_include_directories(pnlidar_velodyne_stage PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/adapter")
 target_link_libraries(pnlidar_velodyne_stage PUBLIC pnlidar::framework pnlidar_velodyne_core)
 set_target_properties(pnlidar_velodyne_stage PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# Synthetic packets and hand-serialized ROS 1 messages, for the tests of every reader.
-set(PNLIDAR_VELODYNE_TEST_SUPPORT_DIR "${CMAKE_CURRENT_SOURCE_DIR}/tests" CACHE INTERNAL "")
+# Synthetic packets and hand-serialized ROS 1 messages, for the tests and benchmarks of every
+# reader (built only when one of them links it).
+add_library(pnlidar_velodyne_testing STATIC EXCLUDE_FROM_ALL testing/synthetic_packets.cpp)
+target_include_directories(pnlidar_velodyne_testing PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/testing")
+target_link_libraries(pnlidar_velodyne_testing PUBLIC pnlidar_velodyne_core)
+pnlidar_core_library(pnlidar_velodyne_testing)
 
 # Real recordings for the tests live outside the repository; tests skip when absent.
 set(PNLIDAR_VELODYNE_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data")
@@ -41,18 +45,16 @@ if(PNLIDAR_BUILD_TESTS)
     tests/pose_track_test.cpp
     tests/robustness_test.cpp
     tests/ros1_messages_test.cpp
-    tests/synthetic_packets.cpp
     tests/udp_frame_test.cpp)
-  target_include_directories(velodyne_core_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/tests")
-  target_link_libraries(velodyne_core_test PRIVATE pnlidar_velodyne_core GTest::gtest_main)
+  target_link_libraries(velodyne_core_test PRIVATE pnlidar_velodyne_testing GTest::gtest_main)
   gtest_discover_tests(velodyne_core_test DISCOVERY_TIMEOUT 60)
 
   # Decoding nebula's ROS 2 test bags (sqlite3 + CDR) against its decoded PCDs: test-only.
   find_package(SQLite3 QUIET)
   if(SQLite3_FOUND)
-    add_executable(velodyne_nebula_test tests/nebula_reference_test.cpp tests/ros2_bag_reader.cpp
-                   tests/pcd_reader.cpp)
-    target_include_directories(velodyne_nebula_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/tests")
+    add_executable(velodyne_nebula_test tests/nebula_reference_test.cpp testing/ros2_bag_reader.cpp
+                   testing/pcd_reader.cpp)
+    target_include_directories(velodyne_nebula_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/testing")
     target_link_libraries(velodyne_nebula_test PRIVATE pnlidar_velodyne_core SQLite::SQLite3 GTest::gtest_main)
     target_compile_definitions(velodyne_nebula_test PRIVATE PNLIDAR_SHARED_DATA_DIR="${PNLIDAR_VELODYNE_DATA_DIR}")
     gtest_discover_tests(velodyne_nebula_test DISCOVERY_TIMEOUT 60)

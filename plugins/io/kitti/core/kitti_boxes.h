@@ -4,8 +4,8 @@
 
 #include <array>
 
-#include "kitti_calib.h"
-#include "kitti_labels.h"
+#include "pnlidar/io/kitti_calib.h"
+#include "pnlidar/io/kitti_labels.h"
 
 namespace pnlidar::kitti {
 

@@ -1,4 +1,4 @@
-#include "kitti_calib.h"
+#include "pnlidar/io/kitti_calib.h"
 
 #include <charconv>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "text_records.h"
+#include "pnlidar/io/text_records.h"
 #include <vector>
 
 #include <Eigen/Geometry>

@@ -1,4 +1,4 @@
-#include "kitti_labels.h"
+#include "pnlidar/io/kitti_labels.h"
 
 #include <cctype>
 #include <charconv>
@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "text_records.h"
+#include "pnlidar/io/text_records.h"
 
 namespace pnlidar::kitti {
 

@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "kitti_boxes.h"
-#include "kitti_calib.h"
-#include "kitti_labels.h"
-#include "kitti_velodyne.h"
+#include "pnlidar/io/kitti_calib.h"
+#include "pnlidar/io/kitti_labels.h"
+#include "pnlidar/io/kitti_velodyne.h"
 
 namespace pnlidar::kitti {
 

@@ -1,4 +1,4 @@
-#include "kitti_velodyne.h"
+#include "pnlidar/io/kitti_velodyne.h"
 
 #include <cmath>
 #include <cstring>

@@ -8,9 +8,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "core/kitti_calib.h"
-#include "core/kitti_labels.h"
-#include "core/kitti_velodyne.h"
+#include "pnlidar/io/kitti_calib.h"
+#include "pnlidar/io/kitti_labels.h"
+#include "pnlidar/io/kitti_velodyne.h"
 #include "kitti_test_data.h"
 
 namespace pnlidar::kitti {

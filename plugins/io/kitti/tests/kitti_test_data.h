@@ -18,7 +18,7 @@
 
 #include "pnlidar/testing/scratch_dir.h"
 
-#include "core/kitti_velodyne.h"
+#include "pnlidar/io/kitti_velodyne.h"
 
 namespace pnlidar::kitti::testing {
 

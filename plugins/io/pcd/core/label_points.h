@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "lcas_labels.h"
-#include "pcd_scan.h"
+#include "pnlidar/io/pcd_scan.h"
 
 namespace pnlidar::pcd {
 

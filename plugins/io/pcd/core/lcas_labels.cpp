@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "text_records.h"
+#include "pnlidar/io/text_records.h"
 
 namespace pnlidar::pcd {
 

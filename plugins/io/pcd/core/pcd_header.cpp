@@ -1,4 +1,4 @@
-#include "pcd_header.h"
+#include "pnlidar/io/pcd_header.h"
 
 #include <charconv>
 #include <map>

@@ -14,8 +14,8 @@
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/io/pcd_io.h>
 
-#include "pcd_header.h"
-#include "pcd_scan.h"
+#include "pnlidar/io/pcd_header.h"
+#include "pnlidar/io/pcd_scan.h"
 
 namespace pnlidar::pcd {
 

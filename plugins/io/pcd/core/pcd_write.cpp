@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "pcd_scan.h"
+#include "pnlidar/io/pcd_scan.h"
 
 namespace pnlidar::pcd {
 

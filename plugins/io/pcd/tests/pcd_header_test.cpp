@@ -4,7 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "core/pcd_header.h"
+#include "pnlidar/io/pcd_header.h"
 
 namespace pnlidar::pcd {
 namespace {

@@ -9,7 +9,7 @@
 #include <pcl/io/pcd_io.h>
 #include <pcl/point_types.h>
 
-#include "core/pcd_scan.h"
+#include "pnlidar/io/pcd_scan.h"
 #include "test_files.h"
 
 namespace pnlidar::pcd {

@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "core/frame_names.h"
-#include "core/pcd_scan.h"
+#include "pnlidar/io/pcd_scan.h"
 #include "test_files.h"
 
 namespace pnlidar::pcd {

@@ -6,7 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "core/pcd_scan.h"
+#include "pnlidar/io/pcd_scan.h"
 #include "pnlidar/testing/stage_harness.h"
 #include "pnlidar/types/ground_truth.h"
 #include "pnlidar/types/point_cloud.h"

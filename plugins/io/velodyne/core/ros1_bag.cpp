@@ -1,4 +1,4 @@
-#include "ros1_bag.hpp"
+#include "pnlidar/io/ros1_bag.hpp"
 
 #include "ros1_bag_scan.hpp"
 

@@ -1,4 +1,4 @@
-#include "velodyne_pcap.hpp"
+#include "pnlidar/io/velodyne_pcap.hpp"
 
 #include <cstdio>
 #include <cstring>

@@ -16,7 +16,7 @@
 #include "ros1_writer.hpp"
 #include "synthetic_packets.hpp"
 #ifdef PNLIDAR_TEST_WITH_PCAP
-#include "../core/velodyne_pcap.hpp"
+#include "pnlidar/io/velodyne_pcap.hpp"
 #endif
 
 // A message rosbag writes as given: datatype, md5sum and the serialized bytes.

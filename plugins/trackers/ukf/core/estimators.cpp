@@ -1,4 +1,4 @@
-#include "estimators.h"
+#include "pnlidar/trackers/estimators.h"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "multi_target_tracker.h"
+#include "pnlidar/trackers/multi_target_tracker.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "track_birth.h"
+#include "pnlidar/trackers/track_birth.h"
 
 #include <limits>
 

@@ -6,8 +6,8 @@
 
 #include <Eigen/Cholesky>
 
-#include "estimators.h"
-#include "motion_model.h"
+#include "pnlidar/trackers/estimators.h"
+#include "pnlidar/trackers/motion_model.h"
 
 namespace pnlidar::tracking {
 namespace {

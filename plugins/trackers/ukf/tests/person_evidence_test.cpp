@@ -6,7 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "person_evidence.h"
+#include "core/person_evidence.h"
 
 namespace pnlidar::tracking {
 namespace {

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "person_identity.h"
+#include "core/person_identity.h"
 
 namespace pnlidar::tracking {
 namespace {

@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "multi_target_tracker.h"
+#include "pnlidar/trackers/multi_target_tracker.h"
 
 namespace pnlidar::tracking::test {
 

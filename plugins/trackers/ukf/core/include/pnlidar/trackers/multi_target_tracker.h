@@ -16,11 +16,11 @@
 #include <string>
 #include <vector>
 
-#include "association.h"
-#include "estimators.h"
-#include "motion_model.h"
-#include "track_birth.h"
-#include "history_ring.h"
+#include "pnlidar/trackers/association.h"
+#include "pnlidar/trackers/estimators.h"
+#include "pnlidar/trackers/motion_model.h"
+#include "pnlidar/trackers/track_birth.h"
+#include "pnlidar/trackers/history_ring.h"
 
 namespace pnlidar::tracking {
 

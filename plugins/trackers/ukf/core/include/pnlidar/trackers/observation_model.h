@@ -7,7 +7,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "tracking_types.h"
+#include "pnlidar/trackers/tracking_types.h"
 
 namespace pnlidar::tracking {
 

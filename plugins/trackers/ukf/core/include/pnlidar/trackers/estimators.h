@@ -10,7 +10,7 @@
 
 #include <array>
 
-#include "observation_model.h"
+#include "pnlidar/trackers/observation_model.h"
 
 namespace pnlidar::tracking {
 

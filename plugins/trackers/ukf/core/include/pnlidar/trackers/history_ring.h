@@ -7,7 +7,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "tracking_types.h"
+#include "pnlidar/trackers/tracking_types.h"
 
 namespace pnlidar::tracking {
 

@@ -2,7 +2,7 @@
 
 // Constant-velocity prediction (paper eq. 4) with white-acceleration noise (eq. 7).
 
-#include "tracking_types.h"
+#include "pnlidar/trackers/tracking_types.h"
 
 namespace pnlidar::tracking {
 

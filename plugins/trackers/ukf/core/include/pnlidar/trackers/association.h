@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "pnlidar/assignment/assignment.h"
-#include "tracking_types.h"
+#include "pnlidar/trackers/tracking_types.h"
 
 namespace pnlidar::tracking {
 

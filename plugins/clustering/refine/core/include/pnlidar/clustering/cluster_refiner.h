@@ -16,9 +16,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "bev_grid.h"
+#include "pnlidar/clustering/bev_grid.h"
 #include "pnlidar/clustering/types.h"
-#include "refine_config.h"
+#include "pnlidar/clustering/refine_config.h"
 
 namespace pnlidar::refine {
 

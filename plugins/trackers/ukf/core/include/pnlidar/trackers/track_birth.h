@@ -12,8 +12,8 @@
 #include <span>
 #include <vector>
 
-#include "association.h"
-#include "observation_model.h"
+#include "pnlidar/trackers/association.h"
+#include "pnlidar/trackers/observation_model.h"
 
 namespace pnlidar::tracking {
 
