@@ -27,6 +27,13 @@ struct Commands {
            *convertcmd = nullptr, *traincmd = nullptr, *sweepcmd = nullptr, *reportcmd = nullptr, *viewcmd = nullptr;
 };
 
+// What validate and run both take: the pipeline and how to change it.
+void add_pipeline_arguments(CLI::App& command, RunOptions& run, const std::string& seed_help) {
+  command.add_option("pipeline", run.pipeline, "Pipeline YAML file")->required();
+  command.add_option("--set", run.sets, "Override: <stage>.<param>=<value> or <stage>.type=<type>");
+  command.add_option("--seed", run.seed, seed_help);
+}
+
 // plugins, describe, validate, run.
 void add_pipeline_commands(CLI::App& app, Commands& c) {
   bool& json = c.json;
@@ -40,14 +47,10 @@ void add_pipeline_commands(CLI::App& app, Commands& c) {
   c.describe->add_flag("--json", json, "Machine-readable output");
 
   c.validate = app.add_subcommand("validate", "Check a pipeline without running it");
-  c.validate->add_option("pipeline", run.pipeline, "Pipeline YAML file")->required();
-  c.validate->add_option("--set", run.sets, "Override: <stage>.<param>=<value> or <stage>.type=<type>");
-  c.validate->add_option("--seed", run.seed, "Replace the pipeline's seed");
+  add_pipeline_arguments(*c.validate, run, "Replace the pipeline's seed");
 
   c.runcmd = app.add_subcommand("run", "Run a pipeline");
-  c.runcmd->add_option("pipeline", run.pipeline, "Pipeline YAML file")->required();
-  c.runcmd->add_option("--set", run.sets, "Override: <stage>.<param>=<value> or <stage>.type=<type>");
-  c.runcmd->add_option("--seed", run.seed, "Replace the pipeline's seed (what its stages derive theirs from)");
+  add_pipeline_arguments(*c.runcmd, run, "Replace the pipeline's seed (what its stages derive theirs from)");
   c.runcmd->add_option("--output,-o", run.output, "Folder for metrics.json, timings.json and sink outputs");
   c.runcmd->add_option("--frames,-n", run.frames, "Stop after this many frames");
   c.runcmd->add_flag("--quiet,-q", run.quiet, "No progress bar or summary");

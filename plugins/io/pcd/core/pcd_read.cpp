@@ -118,8 +118,6 @@ std::uint64_t bytes_left(std::istream& in) {
 // layout than the one checked here (and POINTS is allocated on trust). Such a file is refused.
 // Comment and VERSION lines PCL skips; the first other line ends its header, as here.
 void check_no_header_after_data(std::istream& in, const std::string& name, int data_line) {
-  static constexpr const char* kKeywords[] = {"FIELDS", "COLUMNS", "SIZE",   "TYPE",  "COUNT",
-                                              "WIDTH",  "HEIGHT",  "VIEWPOINT", "POINTS", "DATA"};
   const std::streampos body = in.tellg();
   std::string line;
   for (int number = data_line + 1; std::getline(in, line); ++number) {
@@ -128,9 +126,9 @@ void check_no_header_after_data(std::istream& in, const std::string& name, int d
     std::string first;
     words >> first;
     if (first.starts_with('#') || first.starts_with("VERSION")) continue;
-    for (const char* keyword : kKeywords)
+    for (const std::string_view keyword : kPcdHeaderEntries)
       if (first.starts_with(keyword))
-        throw std::runtime_error(name + ":" + std::to_string(number) + ": a header line ('" + keyword +
+        throw std::runtime_error(name + ":" + std::to_string(number) + ": a header line ('" + std::string(keyword) +
                                  "') after DATA: the file is corrupt");
     break;
   }

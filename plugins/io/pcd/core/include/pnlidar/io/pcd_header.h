@@ -4,12 +4,19 @@
 // a malformed file gets a message naming the file and the line (PCL's own reader only
 // says that it failed).
 
+#include <array>
 #include <cstdint>
 #include <istream>
+#include <string_view>
 #include <string>
 #include <vector>
 
 namespace pnlidar::pcd {
+
+// The entries of a PCD header other than VERSION (COLUMNS is PCL's old name of FIELDS). PCL
+// reads any line that starts with one of them as a header line, even after DATA.
+inline constexpr std::array<std::string_view, 10> kPcdHeaderEntries = {
+    "FIELDS", "COLUMNS", "SIZE", "TYPE", "COUNT", "WIDTH", "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
 
 struct PcdField {
   std::string name;
