@@ -1,15 +1,15 @@
 # eval.learning: online learning analysed per round (paper Sec. 7.2-7.3: Table 5, Fig. 15).
 
 # Framework-free core: true labels and their history, the stability analysis, the held-out set
-# (scored with libs/scoring, pnlidar::classification_score).
+# (scored with libs/scoring, pnlidar::classification_score), the per-round record and its JSON.
 add_library(pnlidar_learning_eval_core STATIC
-  core/stability.cpp core/cluster_truth.cpp core/round_tally.cpp core/held_out_set.cpp)
+  core/stability.cpp core/cluster_truth.cpp core/round_tally.cpp core/held_out_set.cpp
+  core/learning_report.cpp core/learning_state.cpp)
 target_include_directories(pnlidar_learning_eval_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core")
-target_link_libraries(pnlidar_learning_eval_core PUBLIC pnlidar::classification_score)
+target_link_libraries(pnlidar_learning_eval_core PUBLIC pnlidar::classification_score nlohmann_json::nlohmann_json)
 pnlidar_core_library(pnlidar_learning_eval_core)
 
-pnlidar_add_plugin(eval_learning SOURCES learning_stage.cpp learning_contract.cpp learning_report.cpp
-                   learning_state.cpp
+pnlidar_add_plugin(eval_learning SOURCES learning_stage.cpp learning_contract.cpp
                    LIBRARIES pnlidar_learning_eval_core pnlidar::classification_stage_support)
 
 if(PNLIDAR_BUILD_TESTS)
@@ -27,7 +27,7 @@ if(PNLIDAR_BUILD_TESTS)
                           SOURCES tests/learning_rounds_test.cpp tests/learning_held_out_test.cpp)
   add_dependencies(learning_eval_stage_test pnlidar_eval_learning_fixture)
   # The report's JSON, tested directly.
-  target_sources(learning_eval_stage_test PRIVATE tests/learning_summary_test.cpp learning_report.cpp)
+  target_sources(learning_eval_stage_test PRIVATE tests/learning_summary_test.cpp)
   target_include_directories(learning_eval_stage_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(learning_eval_stage_test PRIVATE pnlidar_learning_eval_core)
   target_compile_definitions(learning_eval_stage_test PRIVATE PNLIDAR_LEARNING_FIXTURE_DIR="${_learning_fixture_dir}")

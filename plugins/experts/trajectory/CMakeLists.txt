@@ -4,7 +4,7 @@ target_include_directories(pnlidar_trajectory_expert_core PUBLIC "${CMAKE_CURREN
 pnlidar_core_library(pnlidar_trajectory_expert_core)
 
 pnlidar_add_plugin(experts_trajectory
-  SOURCES plugin.cpp expert_stages.cpp random_stage.cpp stage_support.cpp
+  SOURCES trajectory_plugin.cpp expert_stages.cpp random_stage.cpp stage_support.cpp
   LIBRARIES pnlidar_trajectory_expert_core)
 
 if(PNLIDAR_BUILD_TESTS)

@@ -37,7 +37,7 @@ target_sources(pnlidar_ros_live_core PRIVATE "${_velodyne}/core/pose_track.cpp")
 target_include_directories(pnlidar_ros_live_core PUBLIC "${_velodyne}/include")
 
 pnlidar_add_plugin(io_ros
-  SOURCES plugin.cpp ros_source_stage.cpp ros_sink_stage.cpp live_decoder.cpp
+  SOURCES ros_plugin.cpp ros_source_stage.cpp ros_sink_stage.cpp live_decoder.cpp
   LIBRARIES pnlidar_ros_live_core pnlidar_velodyne_stage)
 
 if(TARGET pnlidar_rosbag_storage)
