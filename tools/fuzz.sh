@@ -55,7 +55,9 @@ run_target() {
   [ -f "$fuzz_src/dict/$t.dict" ] && args=("-dict=$fuzz_src/dict/$t.dict" "${args[@]}")
   [ -d "$fuzz_src/regressions/$t" ] && args+=("$fuzz_src/regressions/$t")
   local rc=0
-  "$build/bin/fuzz_$t" "${args[@]}" > "$build/fuzz-logs/$t.log" 2>&1 || rc=$?
+  # PCL prints a line for every file it refuses (the pcd target); those are dropped from the log.
+  "$build/bin/fuzz_$t" "${args[@]}" 2>&1 | grep -a -v --line-buffered '^\[pcl::' > "$build/fuzz-logs/$t.log"
+  rc=${PIPESTATUS[0]}
   local execs cov crashes slow
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$build/fuzz-logs/$t.log" | tail -1)
   cov=$(grep -o 'cov: [0-9]*' "$build/fuzz-logs/$t.log" | tail -1 | cut -d' ' -f2)
