@@ -1,6 +1,7 @@
 #include "pnlidar/classifiers/classifier_stage.h"
 
 #include <atomic>
+#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <filesystem>
@@ -46,7 +47,10 @@ void declare_classifier(Contract& c, std::string doc) {
       .doc("a model trained on a set that carries validation samples (TrainingSet::validation, of both classes) "
            "replaces the model in use only if its average precision on them is no worse (gate_tolerance); "
            "false: every trained model is used, as in the paper");
-  c.param<double>("gate_tolerance", 0.0).range(0, 1).unit("AP")
+  c.param("gate_score", "ap").choices({"ap", "log_likelihood"})
+      .doc("what the gate compares: ap, the average precision of P(human) on the validation samples; "
+           "log_likelihood, their mean log P(true label), which still tells models apart when both rank them perfectly");
+  c.param<double>("gate_tolerance", 0.0).range(0, 1).unit("AP, or nats with log_likelihood")
       .doc("how much lower than the model in use a new model may score on the validation samples and still be used");
   c.param("balance", "subsample").choices({"subsample", "none"})
       .doc("subsample: train on all of the smaller class and a seeded random subset of the larger (1:1); "
@@ -90,15 +94,23 @@ struct Shared {
   std::atomic<std::uint64_t> newest_order{0};
   ModelSaver saver;
   bool gate = true;
+  bool gate_log_likelihood = false;
   double gate_tolerance = 0;
 };
 
-// Average precision of `model` on `rows`; NaN without validation rows of both classes.
-double validation_score(const ClassifierModel* model, const LabelledRows& rows) {
+// Average precision of `model` on `rows` (or their mean log-likelihood); NaN without validation
+// rows of both classes.
+double validation_score(const ClassifierModel* model, const LabelledRows& rows, bool log_likelihood) {
   if (!model || rows.positives() == 0 || rows.negatives() == 0) return std::numeric_limits<double>::quiet_NaN();
   std::vector<float> p(rows.rows());
   model->predict(rows.values, p);
-  return classify::average_precision(p, rows.labels);
+  if (!log_likelihood) return classify::average_precision(p, rows.labels);
+  double sum = 0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const double human = std::clamp(double(p[k]), 1e-6, 1 - 1e-6);
+    sum += std::log(rows.labels[k] > 0 ? human : 1 - human);
+  }
+  return sum / double(p.size());
 }
 
 std::string signature_clash(const std::string& what, const std::string& has, const std::string& features) {
@@ -158,6 +170,7 @@ struct ClassifierStage::State {
     shared->deterministic = deterministic;
     shared->gate = p.get<bool>("gate");
     shared->gate_tolerance = p.get<double>("gate_tolerance");
+    shared->gate_log_likelihood = p.get<std::string>("gate_score") == "log_likelihood";
     shared->log = ctx.log();
     if (p.get<bool>("save_models") && !ctx.output_dir().empty())
       shared->saver.open(ctx.output_dir() / "models" / ctx.name(), ctx.log());
@@ -291,7 +304,7 @@ struct ClassifierStage::State {
     if (shared->gate) {
       v->score_new = r.score_new;
       // Scored in the task against the model of its submission; another one may have come in since.
-      v->score_old = model == job.against ? r.score_against : validation_score(model.get(), validation);
+      v->score_old = model == job.against ? r.score_against : validation_score(model.get(), validation, shared->gate_log_likelihood);
       const classify::GateDecision d = classify::decide(v->score_old, v->score_new, shared->gate_tolerance);
       v->accepted = d.accepted;
       v->reason = d.reason;
@@ -396,8 +409,8 @@ struct ClassifierStage::State {
             TrainingResult t = train_model(*sh->backend, src, sh->balance, round_seed, std::int64_t(set->round), stop);
             result->record = round_record(*t.model, t.train_ms);
             if (sh->gate) {
-              result->score_new = validation_score(t.model.get(), set->validation);
-              result->score_against = validation_score(against.get(), set->validation);
+              result->score_new = validation_score(t.model.get(), set->validation, sh->gate_log_likelihood);
+              result->score_against = validation_score(against.get(), set->validation, sh->gate_log_likelihood);
             }
             // Every trained model is kept; latest.json names only a model that was used.
             if (sh->saver.enabled()) result->file_text = ModelSaver::file_text(*t.model);

@@ -81,5 +81,20 @@ TEST(ClassifierGate, ATolerantGateUsesAModelThatScoresSlightlyWorse) {
   EXPECT_EQ(rounds_per_frame(p), (std::vector<std::int64_t>{-1, -1, -1, 0, 0, 0, 1, 1, 1, 2, 2}));
 }
 
+TEST(ClassifierGate, ByLogLikelihoodItRefusesTheMisledModelToo) {
+  // 0.05 nats of tolerance lets in round 2, whose log-likelihood is 0.01 below round 0's.
+  PipelineOptions o = misled("{gate_score: log_likelihood, gate_tolerance: 0.05}");
+  ClassifierPipeline p(o);
+  EXPECT_EQ(rounds_per_frame(p), (std::vector<std::int64_t>{-1, -1, -1, 0, 0, 0, 0, 0, 0, 2, 2}));
+  p.executor().close();
+  const auto m = p.executor().metrics()["classify"];
+  ASSERT_EQ(m["rounds"].size(), 3u);
+  const auto& gate = m["rounds"][1]["gate"];
+  EXPECT_EQ(gate["reason"], "scores worse");
+  // Mean log P(true label): at most 0, and the misled model's far below the one in use.
+  EXPECT_LE(gate["score_old"].get<double>(), 0.0);
+  EXPECT_LT(gate["score_new"].get<double>(), gate["score_old"].get<double>());
+}
+
 }  // namespace
 }  // namespace pnlidar
