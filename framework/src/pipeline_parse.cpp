@@ -136,10 +136,13 @@ PipelineSpec parse_pipeline_text_at(const std::string& text, const std::string& 
                                     Diagnostics& d, int depth);
 
 PipelineSpec parse_pipeline_file_at(const fs::path& file, Diagnostics& d, int depth, const SourceLocation& from) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
-    std::error_code ec;
-    std::string why = fs::exists(file, ec) ? "cannot be read" : "no such file";
+  std::error_code ec;
+  // A directory opens as an empty stream, which would read as an empty pipeline of that name.
+  const bool directory = fs::is_directory(file, ec);
+  std::ifstream in;
+  if (!directory) in.open(file, std::ios::binary);
+  if (directory || !in) {
+    std::string why = directory ? "it is a directory" : fs::exists(file, ec) ? "cannot be read" : "no such file";
     if (from.known()) d.add(from, fmt::format("cannot open the pipeline it extends, {}: {}", file.string(), why));
     else d.add(SourceLocation{file.string(), 0, 0}, "cannot open pipeline: " + why);
     PipelineSpec spec;

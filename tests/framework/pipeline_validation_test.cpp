@@ -326,6 +326,12 @@ TEST(PipelineValidation, ReadsPipelineFilesAndNamesAMissingOne) {
   } catch (const ConfigError& e) {
     EXPECT_TRUE(has(e.diagnostics(), "/no/such/pipeline.yaml: cannot open pipeline: no such file"));
   }
+  try {
+    load_pipeline("/", options, registry);
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_TRUE(has(e.diagnostics(), "/: cannot open pipeline: it is a directory")) << e.what();
+  }
 }
 
 
@@ -415,6 +421,11 @@ TEST(PipelineExtends, RefusesACycleADuplicateStageAMissingBaseAndSetWithoutBase)
 
   auto missing = dir.write("missing.yaml", "schema: pnlidar.pipeline/v1\nextends: nowhere.yaml\n");
   EXPECT_TRUE(has(file_problems(missing), missing.string() + ":2:10: cannot open the pipeline it extends"));
+
+  // A directory opens as an empty stream; it must not read as an empty pipeline named "/".
+  auto folder = dir.write("folder.yaml", "schema: pnlidar.pipeline/v1\nextends: /\n");
+  EXPECT_TRUE(has(file_problems(folder), folder.string() + ":2:10: cannot open the pipeline it extends, /: it is a directory"))
+      << file_problems(folder).str();
 
   auto lonely = dir.write("lonely.yaml", "schema: pnlidar.pipeline/v1\nset: [x.y=1]\nstages: []\n");
   EXPECT_TRUE(has(file_problems(lonely), "'set' changes the pipeline named by 'extends', and there is none"));

@@ -24,7 +24,14 @@ struct Length {
   std::optional<double> duration;
 };
 
+bool is_directory(const std::string& path) {
+  std::error_code ec;
+  return std::filesystem::is_directory(path, ec);
+}
+
+// A directory opens as an empty stream, which would read as an empty scenario of that name.
 std::optional<std::string> read_text_file(const std::string& path) {
+  if (is_directory(path)) return std::nullopt;
   std::ifstream in(path, std::ios::binary);
   if (!in) return std::nullopt;
   std::ostringstream text;
@@ -58,7 +65,8 @@ void parse_extends(MapReader& top, const std::string& file, int depth, Scenario&
       (std::filesystem::path(file).parent_path() / base).lexically_normal().string();
   const std::optional<std::string> base_text = read_text_file(base_path);
   if (!base_text) {
-    top.problem("extends", " = " + base + "; cannot open '" + base_path + "'");
+    top.problem("extends", " = " + base + "; cannot open '" + base_path + "'" +
+                               (is_directory(base_path) ? ": it is a directory" : ""));
     return;
   }
   parse_document(*base_text, base_path, depth + 1, scenario, length, problems);
@@ -144,7 +152,7 @@ ScenarioError::ScenarioError(std::vector<std::string> problems)
 
 Scenario load_scenario(const std::string& path) {
   const std::optional<std::string> text = read_text_file(path);
-  if (!text) throw ScenarioError({path + ": cannot open scenario file"});
+  if (!text) throw ScenarioError({path + ": cannot open scenario file" + (is_directory(path) ? ": it is a directory" : "")});
   return parse_root(*text, path);
 }
 

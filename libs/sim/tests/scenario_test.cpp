@@ -86,6 +86,18 @@ TEST(ScenarioErrors, SyntaxErrorsAndMissingFilesAreReportedToo) {
   } catch (const ScenarioError& error) {
     EXPECT_TRUE(contains(error.what(), "/nonexistent/scenario.yaml: cannot open scenario file"));
   }
+  // A directory opens as an empty stream: it is refused where it is named, never read as an
+  // empty scenario (found by the scenario_yaml fuzz target: "extends: /").
+  try {
+    load_scenario("/");
+    FAIL();
+  } catch (const ScenarioError& error) {
+    EXPECT_TRUE(contains(error.what(), "/: cannot open scenario file: it is a directory")) << error.what();
+  }
+  const std::vector<std::string> folder = problems_of("extends: /\nframes: 1\n");
+  ASSERT_EQ(folder.size(), 1u);
+  EXPECT_TRUE(contains(folder[0], "pipelines/scenarios/x.yaml:1:10: extends = /; cannot open '/': it is a directory"))
+      << folder[0];
   const std::vector<std::string> no_length = problems_of("name: empty\n");
   ASSERT_EQ(no_length.size(), 1u);
   EXPECT_TRUE(contains(no_length[0], "missing required key 'frames'"));

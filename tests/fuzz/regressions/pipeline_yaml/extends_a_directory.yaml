@@ -1,0 +1,2 @@
+schema: pnlidar.pipeline/v1
+extends: /
