@@ -43,27 +43,38 @@ def allowed(folder_key, owner_key):
     return owner_key == folder_key or owner_key == (folder_key[0], 'common')
 
 
+def shared_headers(root):
+    """The framework's and libs/' headers, which anyone may include."""
+    return [h for d in ('framework', 'libs') for h in files_under(os.path.join(root, d), ('.h', '.hpp'))]
+
+
+def outside_includes(folder, shared):
+    """(file, header) for each quoted include under `folder` that is neither beside the file
+    nor a framework or libs/ header."""
+    for path in files_under(folder, ('.h', '.hpp', '.cpp')):
+        with open(path, errors='replace') as text:
+            for line in text:
+                m = INCLUDE.match(line)
+                if not m:
+                    continue
+                header = m.group(1)
+                if os.path.exists(os.path.join(os.path.dirname(path), header)):
+                    continue
+                if not any(h.endswith('/' + header) for h in shared):
+                    yield path, header
+
+
 def include_breaches(root, folders, headers):
-    allowed_dirs = [os.path.join(root, 'framework'), os.path.join(root, 'libs')]
-    shared = [h for d in allowed_dirs for h in files_under(d, ('.h', '.hpp'))]
+    shared = shared_headers(root)
     for key in folders:
-        folder = os.path.join(root, 'plugins', *key)
         own = headers[key] + headers.get((key[0], 'common'), [])
-        for path in files_under(folder, ('.h', '.hpp', '.cpp')):
-            with open(path, errors='replace') as text:
-                for line in text:
-                    m = INCLUDE.match(line)
-                    if not m:
-                        continue
-                    header = m.group(1)
-                    tail = '/' + header
-                    if os.path.exists(os.path.join(os.path.dirname(path), header)):
-                        continue
-                    if any(h.endswith(tail) for h in own + shared):
-                        continue
-                    owners = [k for k, hs in headers.items() if not allowed(key, k) and any(h.endswith(tail) for h in hs)]
-                    if owners:
-                        yield os.path.relpath(path, root), 'includes "%s"' % header, owners
+        for path, header in outside_includes(os.path.join(root, 'plugins', *key), shared):
+            tail = '/' + header
+            if any(h.endswith(tail) for h in own):
+                continue
+            owners = [k for k, hs in headers.items() if not allowed(key, k) and any(h.endswith(tail) for h in hs)]
+            if owners:
+                yield os.path.relpath(path, root), 'includes "%s"' % header, owners
 
 
 OUTSIDE = ('bench', 'tests', 'tools', 'examples')
@@ -74,24 +85,12 @@ def public(header):
 
 
 def private_header_breaches(root, headers):
-    allowed_dirs = [os.path.join(root, 'framework'), os.path.join(root, 'libs')]
-    shared = [h for d in allowed_dirs for h in files_under(d, ('.h', '.hpp'))]
+    shared = shared_headers(root)
     for top in OUTSIDE:
-        for path in files_under(os.path.join(root, top), ('.h', '.hpp', '.cpp')):
-            with open(path, errors='replace') as text:
-                for line in text:
-                    m = INCLUDE.match(line)
-                    if not m:
-                        continue
-                    header = m.group(1)
-                    tail = '/' + header
-                    if os.path.exists(os.path.join(os.path.dirname(path), header)):
-                        continue
-                    if any(h.endswith(tail) for h in shared):
-                        continue
-                    matches = [(k, h) for k, hs in headers.items() for h in hs if h.endswith(tail)]
-                    if matches and not any(public(h) for _, h in matches):
-                        yield os.path.relpath(path, root), 'includes private "%s"' % header, sorted({k for k, _ in matches})
+        for path, header in outside_includes(os.path.join(root, top), shared):
+            matches = [(k, h) for k, hs in headers.items() for h in hs if h.endswith('/' + header)]
+            if matches and not any(public(h) for _, h in matches):
+                yield os.path.relpath(path, root), 'includes private "%s"' % header, sorted({k for k, _ in matches})
 
 
 def link_breaches(root, folders):
