@@ -45,7 +45,7 @@ void declare_classifier(Contract& c, std::string doc) {
            "(waiting for the training if need be); other runs swap it in as soon as it is ready");
   c.param<bool>("gate", true)
       .doc("a model trained on a set that carries validation samples (TrainingSet::validation, of both classes) "
-           "replaces the model in use only if its average precision on them is no worse (gate_tolerance); "
+           "replaces the model in use only if it scores no worse on them (gate_score, gate_tolerance); "
            "false: every trained model is used, as in the paper");
   c.param("gate_score", "ap").choices({"ap", "log_likelihood"})
       .doc("what the gate compares: ap, the average precision of P(human) on the validation samples; "
@@ -104,13 +104,7 @@ double validation_score(const ClassifierModel* model, const LabelledRows& rows, 
   if (!model || rows.positives() == 0 || rows.negatives() == 0) return std::numeric_limits<double>::quiet_NaN();
   std::vector<float> p(rows.rows());
   model->predict(rows.values, p);
-  if (!log_likelihood) return classify::average_precision(p, rows.labels);
-  double sum = 0;
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    const double human = std::clamp(double(p[k]), 1e-6, 1 - 1e-6);
-    sum += std::log(rows.labels[k] > 0 ? human : 1 - human);
-  }
-  return sum / double(p.size());
+  return log_likelihood ? classify::mean_log_likelihood(p, rows.labels) : classify::average_precision(p, rows.labels);
 }
 
 std::string signature_clash(const std::string& what, const std::string& has, const std::string& features) {
