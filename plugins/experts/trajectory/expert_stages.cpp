@@ -24,6 +24,7 @@ tx::NegativeRules static_tests_from(const Params& p) {
   r.max_spread = p.get<double>("max_spread");
   r.still_lifetime = p.get<double>("still_lifetime");
   r.still_radius = p.get<double>("still_radius");
+  r.still_extent_margin = p.get<double>("still_extent_margin");
   r.require_human = p.get<bool>("require_human");
   r.max_probability = p.get<double>("max_probability");
   return r;
@@ -116,11 +117,20 @@ void NegativeExpertStage::declare(Contract& c) {
       .at_least(0)
       .unit("s")
       .doc("a negative only from a track observed for at least this long since it was born, every position of "
-           "which lay within still_radius of the first (0: no such rule, the paper)");
+           "which lay within still_radius of the first, and all of whose views fit within its largest "
+           "(still_extent_margin) (0: no such rule, the paper)");
   c.param<double>("still_radius", d.still_radius)
-      .above(0)
+      .at_least(0)
       .unit("m")
-      .doc("how far from where it was born a track may ever have been and still count as still since birth");
+      .doc("how far from where it was born a track may ever have been and still count as still since birth "
+           "(0: no such test; then still_extent_margin must be set)");
+  c.param<double>("still_extent_margin", d.still_extent_margin)
+      .at_least(0)
+      .unit("m")
+      .doc("still since birth, judged by the views: the union of the boxes of the track's clusters since its "
+           "birth is at most this much wider or deeper (world frame) than its widest and deepest single box. "
+           "A still object partly hidden by walkers shows parts of itself; a person who steps moves the box "
+           "(0: no such test)");
   c.param<bool>("require_human", d.require_human)
       .doc("only the clusters classified human become negatives (the paper: false positives corrected); false: "
            "every cluster of an accepted track, what is already right too");
@@ -140,7 +150,8 @@ void PositiveExpertStage::validate(const Params& p, std::vector<ParamIssue>& iss
 template <>
 void NegativeExpertStage::validate(const Params& p, std::vector<ParamIssue>& issues) {
   if (auto problem = static_tests_from(p).problem())
-    issues.push_back({problem->starts_with("still")             ? "still_radius"
+    issues.push_back({problem->starts_with("still_extent")      ? "still_extent_margin"
+                      : problem->starts_with("still")           ? "still_radius"
                       : problem->starts_with("max_probability") ? "max_probability"
                                                                 : "min_entries",
                       *problem});

@@ -1,5 +1,8 @@
 #include "stage_support.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -74,6 +77,27 @@ void check_cluster(const TrackPoint& point, std::int64_t track, std::uint64_t se
                     seq, track, point.cluster, clusters));
 }
 
+// The box's floor footprint in the world frame: the bounds of its eight corners there, so that
+// a turned sensor widens the footprint rather than narrowing it.
+void set_footprint(tx::TrackEntry& e, const Box3& box, const FrameHeader& header) {
+  const Pose3 pose = header.has_pose ? header.sensor_pose : Pose3{};
+  const double cr = std::cos(pose.roll), sr = std::sin(pose.roll), cp = std::cos(pose.pitch), sp = std::sin(pose.pitch);
+  const double cy = std::cos(pose.yaw), sy = std::sin(pose.yaw);
+  const double r00 = cy * cp, r01 = cy * sp * sr - sy * cr, r02 = cy * sp * cr + sy * sr;
+  const double r10 = sy * cp, r11 = sy * sp * sr + cy * cr, r12 = sy * sp * cr - cy * sr;
+  e.min_x = e.min_y = std::numeric_limits<double>::infinity();
+  e.max_x = e.max_y = -std::numeric_limits<double>::infinity();
+  for (int corner = 0; corner < 8; ++corner) {
+    const double x = (corner & 1) ? box.max[0] : box.min[0];
+    const double y = (corner & 2) ? box.max[1] : box.min[1];
+    const double z = (corner & 4) ? box.max[2] : box.min[2];
+    const double wx = pose.x + r00 * x + r01 * y + r02 * z, wy = pose.y + r10 * x + r11 * y + r12 * z;
+    e.min_x = std::min(e.min_x, wx), e.max_x = std::max(e.max_x, wx);
+    e.min_y = std::min(e.min_y, wy), e.max_y = std::max(e.max_y, wy);
+  }
+  e.has_footprint = std::isfinite(e.min_x) && std::isfinite(e.max_x) && std::isfinite(e.min_y) && std::isfinite(e.max_y);
+}
+
 tx::TrackEntry entry_of(const TrackPoint& p, const Detections& d) {
   tx::TrackEntry e;
   e.sequence = p.sequence;
@@ -86,6 +110,7 @@ tx::TrackEntry entry_of(const TrackPoint& p, const Detections& d) {
   if (d.clusters && std::size_t(p.cluster) < d.clusters->boxes.size()) {
     const Box3& box = d.clusters->boxes[std::size_t(p.cluster)];
     e.height = box.max[2] - box.min[2];
+    set_footprint(e, box, d.header);
   }
   return e;
 }
@@ -177,7 +202,8 @@ nlohmann::json counters_json(const tx::ExpertCounters& c) {
           {"judgements", c.judgements},
           {"accepted_judgements", c.accepted_judgements},
           {"failed", {{"path", c.failed_path}, {"speed", c.failed_speed}, {"variance", c.failed_variance}, {"spread", c.failed_spread},
-                      {"moved_since_birth", c.failed_moved_since_birth}, {"too_young", c.failed_too_young}}},
+                      {"moved_since_birth", c.failed_moved_since_birth}, {"too_young", c.failed_too_young},
+                      {"grown_since_birth", c.failed_grown_since_birth}}},
           {"spaced_out", c.spaced_out},
           {"contradicted", c.contradicted},
           {"samples", c.samples},

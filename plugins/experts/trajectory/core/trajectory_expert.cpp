@@ -96,6 +96,7 @@ void TrajectoryExpert::judge(std::int64_t id, Track& t) {
   counters_.failed_never_human += (v.failures & kNeverHuman) != 0;
   counters_.failed_moved_since_birth += (v.failures & kMovedSinceBirth) != 0;
   counters_.failed_too_young += (v.failures & kTooYoung) != 0;
+  counters_.failed_grown_since_birth += (v.failures & kGrewSinceBirth) != 0;
   if (!v.accepted) {
     carry(id, t);
     return;
@@ -167,7 +168,7 @@ bool TrajectoryExpert::accepted_now(std::int64_t id) const {
 double TrajectoryExpert::evidence_of(const Track& t) const {
   if (t.ring.empty()) return 0;
   if (const auto* n = std::get_if<NegativeRules>(&rules_))
-    return t.life.farthest <= n->still_radius ? t.life.observed() : 0;
+    return still_so_far(t.life, *n) ? t.life.observed() : 0;
   return t.accepted_since < 0 ? 0 : t.ring.back().stamp - t.accepted_since;
 }
 

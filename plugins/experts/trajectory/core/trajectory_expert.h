@@ -38,7 +38,7 @@ struct ExpertCounters {
   std::uint64_t judgements = 0, accepted_judgements = 0;
   // Judgements that failed each test (one judgement may fail several).
   std::uint64_t failed_path = 0, failed_speed = 0, failed_variance = 0, failed_spread = 0, failed_never_human = 0;
-  std::uint64_t failed_moved_since_birth = 0, failed_too_young = 0;
+  std::uint64_t failed_moved_since_birth = 0, failed_too_young = 0, failed_grown_since_birth = 0;
   std::uint64_t spaced_out = 0;  // entries of accepted stretches skipped by min_interval
   std::uint64_t carried = 0;     // P-expert: samples of tracks no longer accepted (carry_time)
   std::uint64_t inconsistent_height = 0;  // P-expert: clusters refused by max_height_change
@@ -74,8 +74,8 @@ class TrajectoryExpert {
   bool accepted_now(std::int64_t id) const;
   // How long a track has shown what its label rests on, in s. P-expert: since the start of the
   // first window of an unbroken run of accepted judgements (a rejection starts it again).
-  // N-expert: since its birth, if every position since lay within still_radius of the first
-  // (0 once it strayed farther). 0 for unknown tracks.
+  // N-expert: since its birth, while it passes the still-since-birth tests (still_radius,
+  // still_extent_margin; 0 once it fails one). 0 for unknown tracks.
   double evidence(std::int64_t id) const;
   std::size_t live_tracks() const { return tracks_.size(); }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace pnlidar::trajectory_experts {
 
@@ -43,7 +44,10 @@ std::optional<std::string> PositiveRules::problem() const {
 
 std::optional<std::string> NegativeRules::problem() const {
   if (min_entries < 2) return "min_entries must be at least 2: a path needs two entries";
-  if (still_lifetime > 0 && !(still_radius > 0)) return "still_radius must be above 0 when still_lifetime is set";
+  if (!(still_radius >= 0)) return "still_radius must be >= 0";
+  if (!(still_extent_margin >= 0)) return "still_extent_margin must be >= 0";
+  if (still_lifetime > 0 && !(still_radius > 0) && !(still_extent_margin > 0))
+    return "still_radius or still_extent_margin must be above 0 when still_lifetime is set";
   if (!(max_probability > 0 && max_probability <= 1)) return "max_probability must be in (0, 1]";
   return std::nullopt;
 }
@@ -52,14 +56,45 @@ void TrackLife::add(const TrackEntry& e) {
   if (!started) born_stamp = e.stamp, born_x = e.x, born_y = e.y, started = true;
   last_stamp = e.stamp;
   farthest = std::max(farthest, std::hypot(e.x - born_x, e.y - born_y));
+  if (!e.has_footprint) return;
+  if (footprints++ == 0) {
+    union_min_x = e.min_x, union_max_x = e.max_x, union_min_y = e.min_y, union_max_y = e.max_y;
+  } else {
+    union_min_x = std::min(union_min_x, e.min_x), union_max_x = std::max(union_max_x, e.max_x);
+    union_min_y = std::min(union_min_y, e.min_y), union_max_y = std::max(union_max_y, e.max_y);
+  }
+  widest = std::max(widest, e.max_x - e.min_x);
+  deepest = std::max(deepest, e.max_y - e.min_y);
 }
+
+double TrackLife::extent_growth() const {
+  if (footprints == 0) return std::numeric_limits<double>::infinity();
+  return std::max(union_max_x - union_min_x - widest, union_max_y - union_min_y - deepest);
+}
+
+namespace {
+
+// The tests of the rule that do not depend on how long the track has been watched.
+std::uint32_t stillness_failures(const TrackLife& life, const NegativeRules& rules) {
+  std::uint32_t failures = 0;
+  if (rules.still_radius > 0 && life.farthest > rules.still_radius) failures |= kMovedSinceBirth;
+  // A microsecond of slack: extents are differences of floats.
+  if (rules.still_extent_margin > 0 && life.extent_growth() > rules.still_extent_margin + 1e-6) failures |= kGrewSinceBirth;
+  return failures;
+}
+
+}  // namespace
 
 std::uint32_t still_since_birth_failures(const TrackLife& life, const NegativeRules& rules) {
   if (!(rules.still_lifetime > 0)) return 0;
-  std::uint32_t failures = 0;
+  std::uint32_t failures = stillness_failures(life, rules);
   if (life.observed() < rules.still_lifetime) failures |= kTooYoung;
-  if (life.farthest > rules.still_radius) failures |= kMovedSinceBirth;
   return failures;
+}
+
+bool still_so_far(const TrackLife& life, const NegativeRules& rules) {
+  const bool tested = rules.still_radius > 0 || rules.still_extent_margin > 0;
+  return tested && stillness_failures(life, rules) == 0;
 }
 
 Verdict judge_positive(const EntryRing& ring, bool ever_human, const PositiveRules& rules) {

@@ -35,6 +35,7 @@ enum Failure : std::uint32_t {
   kSpread = 1u << 5,       // N-expert: an entry farther from the mean position than max_spread
   kMovedSinceBirth = 1u << 6,  // N-expert: the track has been farther than still_radius from where it was born
   kTooYoung = 1u << 7,     // N-expert: observed for less than still_lifetime since it was born
+  kGrewSinceBirth = 1u << 8,  // N-expert: its views since birth do not fit within its largest one
 };
 
 struct Verdict {
@@ -91,7 +92,14 @@ struct NegativeRules {
   // who walked in and stopped, or who shifts their weight now and then, never qualifies;
   // furniture does. 0: no such rule (the paper).
   double still_lifetime = 0;  // s
-  double still_radius = 0.1;  // m
+  double still_radius = 0.1;  // m; 0: no radius test (then still_extent_margin must be set)
+  // Still since birth, judged by the views rather than the centroid: every box the track's
+  // clusters had since its birth fits within its largest one, so the union of the boxes is at
+  // most this much wider or deeper (world frame) than the widest and deepest single box. Walkers
+  // who hide part of a still object shift its centroid, but what is left of it stays inside its
+  // full view; a person who steps or shifts their weight moves the box itself, and the union
+  // grows by the step. 0: no such test.
+  double still_extent_margin = 0;  // m
   // Only the clusters the classifier called human become negatives (true, the paper: the
   // expert corrects false positives); false: every cluster of an accepted track, so that what
   // is already right is learnt too (diverse negatives, as the P-expert's require_human false).
@@ -111,12 +119,23 @@ struct TrackLife {
   double last_stamp = 0;
   double farthest = 0;  // m: the largest distance of an entry from the first
   bool started = false;
+  // The union of the entries' footprints and the largest single one (world frame), over the
+  // entries that had one; `footprints` counts them.
+  std::size_t footprints = 0;
+  double union_min_x = 0, union_max_x = 0, union_min_y = 0, union_max_y = 0;
+  double widest = 0, deepest = 0;  // m: the largest single extent along x and along y
   void add(const TrackEntry& e);
   double observed() const { return last_stamp - born_stamp; }
+  // m: how much wider or deeper the union of the footprints is than the largest single ones
+  // (the larger of the two); infinite without a footprint.
+  double extent_growth() const;
 };
 
 // The still-since-birth rule's failures for a track (0: it passes, or the rule is off).
 std::uint32_t still_since_birth_failures(const TrackLife& life, const NegativeRules& rules);
+// Whether a track's life so far is still by the rule's tests (radius and extent, each when on),
+// regardless of how long it has been observed.
+bool still_so_far(const TrackLife& life, const NegativeRules& rules);
 
 // `ever_human`: some entry of the track, buffered now or dropped, was classified human.
 Verdict judge_positive(const EntryRing& ring, bool ever_human, const PositiveRules& rules);

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <set>
+#include <string>
 
 #include "pnlidar/diagnostics.h"
 #include "stage_test_support.h"
@@ -163,6 +166,50 @@ TEST(NExpertStage, ASwayingPersonIsStaticOnlyWhenThePathBoundAllowsIt) {
   testing::StageHarness short_window(stage("experts.n", "path_measure: total, min_entries: 5, min_duration: 100"));
   // Over the latest 5 entries the sway adds up to 4 x 3 cm = 0.12 m only: static.
   EXPECT_EQ(stand(short_window, 60, 0.03, true).rows(), 60u);
+}
+
+// A 0.6 x 0.4 m box standing at world (5, 2), seen by a sensor that drives along x at `speed`
+// and is turned by `yaw`; the box the clusterer gives is in the sensor frame.
+std::size_t negatives_of_a_box_seen_while_driving(testing::StageHarness& h, double speed, double yaw,
+                                                  double world_shift_after_3s) {
+  std::size_t rows = 0;
+  for (std::uint64_t k = 0; k < 100; ++k) {
+    Frame f = frame(k, 1, {0});
+    Pose3 pose;
+    pose.x = speed * double(k) * kDt, pose.yaw = yaw;
+    const double shift = k >= 30 ? world_shift_after_3s : 0.0;
+    const double c = std::cos(yaw), s = std::sin(yaw);
+    // World corners to the sensor frame, whose axis-aligned box is what the cluster list has.
+    float lo[2] = {1e9f, 1e9f}, hi[2] = {-1e9f, -1e9f};
+    for (double wx : {4.7 + shift, 5.3 + shift})
+      for (double wy : {1.8, 2.2}) {
+        const double dx = wx - pose.x, dy = wy - pose.y;
+        const float sx = float(c * dx + s * dy), sy = float(-s * dx + c * dy);
+        lo[0] = std::min(lo[0], sx), hi[0] = std::max(hi[0], sx), lo[1] = std::min(lo[1], sy), hi[1] = std::max(hi[1], sy);
+      }
+    auto list = std::const_pointer_cast<ClusterList>(f.detections->clusters);
+    list->boxes[0] = {{lo[0], lo[1], -0.5f}, {hi[0], hi[1], 0.5f}};
+    for (auto* header : {&f.tracks->header, &f.detections->header}) header->sensor_pose = pose, header->has_pose = true;
+    f.tracks->tracks = {target(4, k, 0, 0, 0, 0.004, 5 + shift, 2)};
+    if (auto b = feed(h, f)) rows += b->rows();
+  }
+  return rows;
+}
+
+TEST(NExpertStage, JudgesStillnessByViewsInTheWorldFrame) {
+  const std::string views = "still_lifetime: 5, still_radius: 0, still_extent_margin: 0.05";
+  // The sensor drives 1 m/s past it: its box moves in the sensor frame but not in the world.
+  testing::StageHarness driving(stage("experts.n", views));
+  EXPECT_GT(negatives_of_a_box_seen_while_driving(driving, 1.0, 0.0, 0.0), 0u);
+  // Turned by 30 degrees, the footprint's world bounds are those of the turned box: wider,
+  // but the same in every frame.
+  testing::StageHarness turned(stage("experts.n", views));
+  EXPECT_GT(negatives_of_a_box_seen_while_driving(turned, 0.0, 0.5236, 0.0), 0u);
+  // The same box moved 0.1 m at 3 s: not still.
+  testing::StageHarness moved(stage("experts.n", views));
+  EXPECT_EQ(negatives_of_a_box_seen_while_driving(moved, 1.0, 0.0, 0.1), 0u);
+  EXPECT_FALSE(testing::StageHarness::validate(stage("experts.n", "still_lifetime: 5, still_radius: 0")).empty());
+  EXPECT_FALSE(testing::StageHarness::validate(stage("experts.n", "still_extent_margin: -1")).empty());
 }
 
 TEST(ExpertStages, RefuseTracksAndDetectionsOfDifferentFrames) {

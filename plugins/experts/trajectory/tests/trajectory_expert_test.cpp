@@ -378,6 +378,64 @@ TEST(NegativeExpert, StillSinceBirthWaitsForTheLifetimeAndRefusesATrackThatEverM
   EXPECT_EQ(walked_in.counters().accepted_judgements, 0u);
 }
 
+namespace {
+
+// A 0.6 x 0.5 m box at (5, 2); `hidden` m of its left side hidden, `shift` m moved along x.
+TrackEntry boxed_entry(std::size_t k, double hidden, double shift) {
+  TrackEntry e = testing::swaying_entry(k, 0.0);
+  e.has_footprint = true;
+  e.min_x = 4.7 + hidden + shift, e.max_x = 5.3 + shift, e.min_y = 1.75, e.max_y = 2.25;
+  e.x = (e.min_x + e.max_x) / 2;  // the centroid moves with what is seen
+  return e;
+}
+
+}  // namespace
+
+TEST(NegativeExpert, StillByItsViewsAPartlyHiddenObjectPassesWhereTheRadiusRefusesIt) {
+  NegativeRules rules;
+  rules.still_lifetime = 5.0, rules.still_radius = 0, rules.still_extent_margin = 0.05;
+  NegativeRules by_radius;
+  by_radius.still_lifetime = 5.0, by_radius.still_radius = 0.1;
+  TrajectoryExpert views(rules, 600), radius(by_radius, 600);
+  std::size_t from_views = 0, from_radius = 0;
+  for (std::size_t k = 0; k < 120; ++k) {
+    // Walkers hide up to 0.3 m of it now and then: its centroid moves by up to 0.15 m.
+    const TrackEntry e = boxed_entry(k, (k / 10) % 3 == 1 ? 0.3 : 0.0, 0.0);
+    from_views += step(views, k, {{4, e}}).size();
+    from_radius += step(radius, k, {{4, e}}).size();
+  }
+  EXPECT_GT(from_views, 0u);
+  EXPECT_EQ(views.counters().failed_grown_since_birth, 0u);
+  EXPECT_GT(views.evidence(4), 5.0);
+  EXPECT_EQ(from_radius, 0u);  // the hidden views moved its centroid 0.15 m
+  EXPECT_GT(radius.counters().failed_moved_since_birth, 0u);
+}
+
+TEST(NegativeExpert, StillByItsViewsRefusesAPersonWhoShiftsTheirWeightOnce) {
+  NegativeRules rules;
+  rules.still_lifetime = 5.0, rules.still_radius = 0, rules.still_extent_margin = 0.05;
+  TrajectoryExpert x(rules, 600);
+  std::size_t samples = 0;
+  for (std::size_t k = 0; k < 150; ++k)  // a 0.1 m step at 3 s, then still for 12 s
+    samples += step(x, k, {{4, boxed_entry(k, 0.0, k >= 30 ? 0.1 : 0.0)}}).size();
+  EXPECT_EQ(samples, 0u);
+  EXPECT_GT(x.counters().failed_grown_since_birth, 0u);
+  EXPECT_EQ(x.evidence(4), 0.0);
+  // Without boxes the views cannot show it still: never a negative.
+  TrajectoryExpert blind(rules, 600);
+  for (std::size_t k = 0; k < 100; ++k) EXPECT_TRUE(step(blind, k, {{4, testing::swaying_entry(k, 0.0)}}).empty());
+}
+
+TEST(NegativeExpert, StillSinceBirthNeedsARadiusOrAnExtentMargin) {
+  NegativeRules rules;
+  rules.still_lifetime = 5.0, rules.still_radius = 0;
+  EXPECT_THROW(TrajectoryExpert(rules, 600), std::invalid_argument);
+  rules.still_extent_margin = -0.1;
+  EXPECT_THROW(TrajectoryExpert(rules, 600), std::invalid_argument);
+  rules.still_extent_margin = 0.05;
+  EXPECT_NO_THROW(TrajectoryExpert(rules, 600));
+}
+
 TEST(NegativeExpert, MinSampleIntervalSpacesATracksSamples) {
   TrajectoryExpert x(NegativeRules{}, 600, SampleLimits{0, 1.0});
   std::vector<Emitted> all;
