@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include "pnlidar/types/floor_transform.h"
+
 namespace pnlidar::plugins::trajectory {
 
 void declare_max_track_samples(Contract& c) {
@@ -80,18 +82,13 @@ void check_cluster(const TrackPoint& point, std::int64_t track, std::uint64_t se
 // The box's floor footprint in the world frame: the bounds of its eight corners there, so that
 // a turned sensor widens the footprint rather than narrowing it.
 void set_footprint(tx::TrackEntry& e, const Box3& box, const FrameHeader& header) {
-  const Pose3 pose = header.has_pose ? header.sensor_pose : Pose3{};
-  const double cr = std::cos(pose.roll), sr = std::sin(pose.roll), cp = std::cos(pose.pitch), sp = std::sin(pose.pitch);
-  const double cy = std::cos(pose.yaw), sy = std::sin(pose.yaw);
-  const double r00 = cy * cp, r01 = cy * sp * sr - sy * cr, r02 = cy * sp * cr + sy * sr;
-  const double r10 = sy * cp, r11 = sy * sp * sr + cy * cr, r12 = sy * sp * cr - cy * sr;
+  const FloorTransform to_world(header.has_pose ? header.sensor_pose : Pose3{});
   e.min_x = e.min_y = std::numeric_limits<double>::infinity();
   e.max_x = e.max_y = -std::numeric_limits<double>::infinity();
   for (int corner = 0; corner < 8; ++corner) {
-    const double x = (corner & 1) ? box.max[0] : box.min[0];
-    const double y = (corner & 2) ? box.max[1] : box.min[1];
-    const double z = (corner & 4) ? box.max[2] : box.min[2];
-    const double wx = pose.x + r00 * x + r01 * y + r02 * z, wy = pose.y + r10 * x + r11 * y + r12 * z;
+    double wx = 0, wy = 0;
+    to_world.apply((corner & 1) ? box.max[0] : box.min[0], (corner & 2) ? box.max[1] : box.min[1],
+                   (corner & 4) ? box.max[2] : box.min[2], wx, wy);
     e.min_x = std::min(e.min_x, wx), e.max_x = std::max(e.max_x, wx);
     e.min_y = std::min(e.min_y, wy), e.max_y = std::max(e.max_y, wy);
   }

@@ -19,6 +19,7 @@
 #include "pnlidar/plugin.h"
 #include "pnlidar/types/clusters.h"
 #include "pnlidar/types/detections.h"
+#include "pnlidar/types/floor_transform.h"
 #include "pnlidar/types/tracks.h"
 
 namespace pnlidar::plugins {
@@ -97,22 +98,6 @@ trk::LastSeen last_seen_of(const trk::Track& t) {
   return {p.stamp, p.x, p.y, p.vx, p.vy};
 }
 
-// The rows of R = Rz(yaw) Ry(pitch) Rx(roll) that give world x and y, and the translation.
-struct PlaneTransform {
-  double r[2][3];
-  double tx, ty;
-  explicit PlaneTransform(const Pose3& p) : tx(p.x), ty(p.y) {
-    const double cr = std::cos(p.roll), sr = std::sin(p.roll);
-    const double cp = std::cos(p.pitch), sp = std::sin(p.pitch);
-    const double cy = std::cos(p.yaw), sy = std::sin(p.yaw);
-    r[0][0] = cy * cp, r[0][1] = cy * sp * sr - sy * cr, r[0][2] = cy * sp * cr + sy * sr;
-    r[1][0] = sy * cp, r[1][1] = sy * sp * sr + cy * cr, r[1][2] = sy * sp * cr - cy * sr;
-  }
-  void apply(const std::array<float, 3>& c, double& x, double& y) const {
-    x = tx + r[0][0] * c[0] + r[0][1] * c[1] + r[0][2] * c[2];
-    y = ty + r[1][0] * c[0] + r[1][1] * c[1] + r[1][2] * c[2];
-  }
-};
 
 }  // namespace
 
@@ -230,7 +215,7 @@ class UkfTrackerStage : public Stage {
     const std::shared_ptr<const Detections> detections = detections_of(f, in);
 
     const Pose3 pose = in.header.has_pose ? in.header.sensor_pose : Pose3{};
-    const PlaneTransform to_world(pose);
+    const FloorTransform to_world(pose);
     observations_.clear();
     for (std::size_t k = 0; k < in.size(); ++k) {
       const auto members = in.points_of(k);
