@@ -78,7 +78,7 @@ namespace {
 std::uint32_t stillness_failures(const TrackLife& life, const NegativeRules& rules) {
   std::uint32_t failures = 0;
   if (rules.still_radius > 0 && life.farthest > rules.still_radius) failures |= kMovedSinceBirth;
-  // A microsecond of slack: extents are differences of floats.
+  // A micrometre of slack: extents are differences of floats.
   if (rules.still_extent_margin > 0 && life.extent_growth() > rules.still_extent_margin + 1e-6) failures |= kGrewSinceBirth;
   return failures;
 }
