@@ -82,16 +82,8 @@ void check_cluster(const TrackPoint& point, std::int64_t track, std::uint64_t se
 // The box's floor footprint in the world frame: the bounds of its eight corners there, so that
 // a turned sensor widens the footprint rather than narrowing it.
 void set_footprint(tx::TrackEntry& e, const Box3& box, const FrameHeader& header) {
-  const FloorTransform to_world(header.has_pose ? header.sensor_pose : Pose3{});
-  e.min_x = e.min_y = std::numeric_limits<double>::infinity();
-  e.max_x = e.max_y = -std::numeric_limits<double>::infinity();
-  for (int corner = 0; corner < 8; ++corner) {
-    double wx = 0, wy = 0;
-    to_world.apply((corner & 1) ? box.max[0] : box.min[0], (corner & 2) ? box.max[1] : box.min[1],
-                   (corner & 4) ? box.max[2] : box.min[2], wx, wy);
-    e.min_x = std::min(e.min_x, wx), e.max_x = std::max(e.max_x, wx);
-    e.min_y = std::min(e.min_y, wy), e.max_y = std::max(e.max_y, wy);
-  }
+  const tx::Footprint f = world_footprint(box, header);
+  e.min_x = f.min_x, e.max_x = f.max_x, e.min_y = f.min_y, e.max_y = f.max_y;
   e.has_footprint = std::isfinite(e.min_x) && std::isfinite(e.max_x) && std::isfinite(e.min_y) && std::isfinite(e.max_y);
 }
 
@@ -190,6 +182,23 @@ void add_sample(SampleBatch& batch, std::span<const float> row, std::int8_t labe
   batch.values.insert(batch.values.end(), row.begin(), row.end());
   batch.labels.push_back(label);
   batch.origins.push_back(origin);
+}
+
+tx::Footprint world_footprint(const Box3& box, const FrameHeader& header) {
+  const FloorTransform to_world(header.has_pose ? header.sensor_pose : Pose3{});
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k)
+    if (!std::isfinite(box.min[std::size_t(k)]) || !std::isfinite(box.max[std::size_t(k)]))
+      return {inf, inf, -inf, -inf};  // a box with a NaN side has no footprint
+  tx::Footprint f{inf, inf, -inf, -inf};
+  for (int corner = 0; corner < 8; ++corner) {
+    double wx = 0, wy = 0;
+    to_world.apply((corner & 1) ? box.max[0] : box.min[0], (corner & 2) ? box.max[1] : box.min[1],
+                   (corner & 4) ? box.max[2] : box.min[2], wx, wy);
+    f.min_x = std::min(f.min_x, wx), f.max_x = std::max(f.max_x, wx);
+    f.min_y = std::min(f.min_y, wy), f.max_y = std::max(f.max_y, wy);
+  }
+  return f;
 }
 
 nlohmann::json counters_json(const tx::ExpertCounters& c) {

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/still_places.h"
 #include "core/trajectory_expert.h"
 #include "pnlidar/contract.h"
 #include "pnlidar/params.h"
@@ -63,6 +64,10 @@ class FeatureSetGuard {
 // Starts the frame's batch on output "samples", with its header and the feature set.
 SampleBatch& start_batch(FrameContext& f, const FrameHeader& header, const FeatureSetGuard& set);
 void add_sample(SampleBatch& batch, std::span<const float> row, std::int8_t label, const SampleOrigin& origin);
+
+// The floor footprint of a sensor-frame box in the world frame of the frame's sensor pose: the
+// bounds of its eight corners there (infinite bounds for a box that is not finite).
+tx::Footprint world_footprint(const Box3& box, const FrameHeader& header);
 
 // The counters common to the experts, as metrics.
 nlohmann::json counters_json(const tx::ExpertCounters& c);

@@ -1,0 +1,135 @@
+// experts.still_places: negatives from places seen unchanged, without tracks.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "stage_test_support.h"
+
+namespace pnlidar {
+namespace {
+
+using namespace trajectory_testing;
+
+// Three clusters a frame, 0.1 s apart: a still object (cluster 0, classified human), a walker
+// at 1 m/s (cluster 1, human) and a still object classified not human (cluster 2).
+Frame scene(std::uint64_t k) {
+  Frame f = frame(k, 3, {0, 1});
+  auto list = std::make_shared<ClusterList>(*f.detections->clusters);
+  const float x = 0.1f * float(k);
+  list->boxes[0] = {{5, 5, -0.8f}, {5.4f, 5.4f, 0.2f}};
+  list->boxes[1] = {{x, -3, -0.8f}, {x + 0.5f, -2.5f, 0.9f}};
+  list->boxes[2] = {{-4, 2, -0.8f}, {-3.5f, 2.6f, 0.0f}};
+  f.detections->clusters = list;
+  return f;
+}
+
+Collected run(testing::StageHarness& h, std::uint64_t from, std::uint64_t to) {
+  Collected c;
+  for (std::uint64_t k = from; k < to; ++k)
+    if (auto b = feed(h, scene(k), false)) c.batches.push_back(b);
+  return c;
+}
+
+TEST(StillPlacesStage, GivesNegativesOfAStillObjectOnceASecondAfterTheMinimumTime) {
+  // 0.95 s rather than 1: the stamps are multiples of 0.1 s in floating point.
+  testing::StageHarness h(stage("experts.still_places", "min_still_time: 2, min_sample_interval: 0.95"));
+  const Collected early = run(h, 0, 20);
+  EXPECT_EQ(early.rows(), 0u) << "seen for less than 2 s";
+  const Collected c = run(h, 20, 61);  // 2.0 s to 6.0 s
+  ASSERT_EQ(c.rows(), 5u);             // at 2, 3, 4, 5 and 6 s
+  std::int64_t place = -1;
+  for (const auto& o : c.origins()) {
+    EXPECT_EQ(o.cluster, 0) << "neither the walker nor the object classified not human";
+    EXPECT_EQ(o.expert, "places");
+    EXPECT_GE(o.evidence, 2.0f);
+    if (place < 0) place = o.track;
+    EXPECT_EQ(o.track, place) << "the sample's track is its place";
+  }
+  EXPECT_EQ(c.origins().front().sequence, 20u);
+  for (const auto& b : c.batches) {
+    EXPECT_EQ(b->negatives(), b->rows());
+    EXPECT_EQ(b->row(0)[1], float(100 * b->header.sequence)) << "the row of cluster 0 of that frame";
+  }
+  const nlohmann::json m = h.metrics()["expert"];
+  EXPECT_EQ(m["samples"], 5);
+  EXPECT_EQ(m["places_giving_samples"], 1);
+  EXPECT_GT(m["spaced_out"].get<int>(), 0);
+}
+
+TEST(StillPlacesStage, WithoutRequireHumanTakesEveryStillClusterAndCapsEachPlace) {
+  testing::StageHarness h(
+      stage("experts.still_places", "min_still_time: 2, require_human: false, min_sample_interval: 0, max_place_samples: 3"));
+  const Collected c = run(h, 0, 40);
+  ASSERT_EQ(c.rows(), 6u);  // three from each still object
+  std::set<std::int32_t> clusters;
+  for (const auto& o : c.origins()) clusters.insert(o.cluster);
+  EXPECT_EQ(clusters, (std::set<std::int32_t>{0, 2}));
+  EXPECT_GT(h.metrics()["expert"]["capped"].get<int>(), 0);
+}
+
+TEST(StillPlacesStage, AgreementHoldsBackWhatTheModelIsSureIsAPerson) {
+  testing::StageHarness h(stage("experts.still_places", "min_still_time: 2, max_probability: 0.8"));
+  EXPECT_EQ(run(h, 0, 40).rows(), 0u);  // cluster 0 has P(human) = 0.9
+  EXPECT_GT(h.metrics()["expert"]["contradicted"].get<int>(), 0);
+}
+
+TEST(StillPlacesStage, UsesTheSensorPoseSoAMovingSensorSeesAStillObjectStill) {
+  testing::StageHarness h(stage("experts.still_places", "min_still_time: 2"));
+  Collected c;
+  for (std::uint64_t k = 0; k < 30; ++k) {
+    Frame f = scene(k);
+    // The sensor drives along x at 0.5 m/s; the object stays at world x 5 to 5.4.
+    const double sx = 0.05 * double(k);
+    f.detections->header.has_pose = true;
+    f.detections->header.sensor_pose.x = sx;
+    auto list = std::make_shared<ClusterList>(*f.detections->clusters);
+    list->boxes[0].min[0] = float(5 - sx), list->boxes[0].max[0] = float(5.4 - sx);
+    f.detections->clusters = list;
+    if (auto b = feed(h, f, false)) c.batches.push_back(b);
+  }
+  EXPECT_EQ(c.rows(), 1u);  // at 2.0 s
+}
+
+TEST(StillPlacesStage, NonFiniteBoxesGiveNothingAndABadFrameIsNamed) {
+  testing::StageHarness h(stage("experts.still_places", "min_still_time: 0"));
+  Frame f = scene(0);
+  auto list = std::make_shared<ClusterList>(*f.detections->clusters);
+  list->boxes[0].min[0] = std::numeric_limits<float>::quiet_NaN();
+  f.detections->clusters = list;
+  const auto b = feed(h, f, false);
+  ASSERT_TRUE(b);
+  ASSERT_EQ(b->rows(), 1u);  // the walker, human and "still" at once with no minimum time
+  EXPECT_EQ(b->origins[0].cluster, 1);
+  EXPECT_EQ(h.metrics()["expert"]["skipped_views"], 1);
+
+  testing::StageHarness g(stage("experts.still_places"));
+  Frame bad = scene(7);
+  bad.detections->features = nullptr;
+  try {
+    feed(g, bad, false);
+    FAIL() << "a frame without features was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("frame 7"), std::string::npos) << e.what();
+  }
+}
+
+TEST(StillPlacesStage, RefusesRulesOutsideTheirRangeByParameter) {
+  EXPECT_TRUE(testing::StageHarness::validate(stage("experts.still_places")).empty());
+  for (const char* bad : {"min_still_time: -1", "extent_margin: -0.1", "match_iou: 0", "merged_area_ratio: 1",
+                          "forget_after: 0", "max_probability: 2", "max_place_samples: -1"}) {
+    const Diagnostics d = testing::StageHarness::validate(stage("experts.still_places", bad));
+    EXPECT_FALSE(d.empty()) << bad;
+  }
+}
+
+TEST(StillPlacesStage, ResetForgetsThePlaces) {
+  testing::StageHarness h(stage("experts.still_places", "min_still_time: 2"));
+  EXPECT_EQ(run(h, 0, 30).rows(), 1u);
+  h.reset();
+  EXPECT_EQ(run(h, 30, 49).rows(), 0u) << "after the reset the object has been seen for 1.8 s only";
+}
+
+}  // namespace
+}  // namespace pnlidar
