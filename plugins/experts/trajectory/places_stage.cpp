@@ -101,7 +101,8 @@ void StillPlacesStage::process(FrameContext& f) {
   features_.check(*d.features);
   ++frames_;
   footprints_.resize(n);
-  for (std::size_t k = 0; k < n; ++k) footprints_[k] = world_footprint(d.clusters->boxes[k], d.header);
+  const FloorTransform to_world = floor_transform_of(d.header);
+  for (std::size_t k = 0; k < n; ++k) footprints_[k] = world_footprint(d.clusters->boxes[k], to_world);
   places_->observe(d.header.stamp, footprints_, verdicts_);
   SampleBatch* batch = nullptr;
   for (std::size_t k = 0; k < n; ++k) {

@@ -82,7 +82,7 @@ void check_cluster(const TrackPoint& point, std::int64_t track, std::uint64_t se
 // The box's floor footprint in the world frame: the bounds of its eight corners there, so that
 // a turned sensor widens the footprint rather than narrowing it.
 void set_footprint(tx::TrackEntry& e, const Box3& box, const FrameHeader& header) {
-  const tx::Footprint f = world_footprint(box, header);
+  const tx::Footprint f = world_footprint(box, floor_transform_of(header));
   e.min_x = f.min_x, e.max_x = f.max_x, e.min_y = f.min_y, e.max_y = f.max_y;
   e.has_footprint = std::isfinite(e.min_x) && std::isfinite(e.max_x) && std::isfinite(e.min_y) && std::isfinite(e.max_y);
 }
@@ -184,8 +184,11 @@ void add_sample(SampleBatch& batch, std::span<const float> row, std::int8_t labe
   batch.origins.push_back(origin);
 }
 
-tx::Footprint world_footprint(const Box3& box, const FrameHeader& header) {
-  const FloorTransform to_world(header.has_pose ? header.sensor_pose : Pose3{});
+FloorTransform floor_transform_of(const FrameHeader& header) {
+  return FloorTransform(header.has_pose ? header.sensor_pose : Pose3{});
+}
+
+tx::Footprint world_footprint(const Box3& box, const FloorTransform& to_world) {
   constexpr double inf = std::numeric_limits<double>::infinity();
   for (int k = 0; k < 3; ++k)
     if (!std::isfinite(box.min[std::size_t(k)]) || !std::isfinite(box.max[std::size_t(k)]))

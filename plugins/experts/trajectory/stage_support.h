@@ -17,6 +17,7 @@
 #include "pnlidar/params.h"
 #include "pnlidar/stage.h"
 #include "pnlidar/types/detections.h"
+#include "pnlidar/types/floor_transform.h"
 #include "pnlidar/types/samples.h"
 #include "pnlidar/types/tracks.h"
 
@@ -65,9 +66,11 @@ class FeatureSetGuard {
 SampleBatch& start_batch(FrameContext& f, const FrameHeader& header, const FeatureSetGuard& set);
 void add_sample(SampleBatch& batch, std::span<const float> row, std::int8_t label, const SampleOrigin& origin);
 
-// The floor footprint of a sensor-frame box in the world frame of the frame's sensor pose: the
-// bounds of its eight corners there (infinite bounds for a box that is not finite).
-tx::Footprint world_footprint(const Box3& box, const FrameHeader& header);
+// The frame's sensor-to-floor transform (identity without a pose), made once per frame.
+FloorTransform floor_transform_of(const FrameHeader& header);
+// The floor footprint of a sensor-frame box in the world frame: the bounds of its eight
+// corners there (infinite bounds for a box that is not finite).
+tx::Footprint world_footprint(const Box3& box, const FloorTransform& to_world);
 
 // The counters common to the experts, as metrics.
 nlohmann::json counters_json(const tx::ExpertCounters& c);
