@@ -52,7 +52,7 @@ def rounds(path):
     for name, m in found:
         print(f"{os.path.basename(os.path.normpath(path))}: {name}")
         head = ["round", "positives", "negatives", "P+", "R+", "P-", "R-", "lambda1", "lambda2", "AP", "F1", "gate"]
-        rows = [[str(r.get("round")), str(r.get("positives")), str(r.get("negatives")), num(r.get("p_precision")),
+        rows = [[str(r.get("round")), num(r.get("positives")), num(r.get("negatives")), num(r.get("p_precision")),
                  num(r.get("p_recall")), num(r.get("n_precision")), num(r.get("n_recall")), num(r.get("lambda1")),
                  num(r.get("lambda2")), num(r.get("ap")), num(r.get("f1")), gate(r)] for r in m.get("rounds", [])]
         print_table(head, rows)
