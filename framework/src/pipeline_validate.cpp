@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include <optional>
 #include <set>
 
 #include <fmt/format.h>
@@ -167,7 +168,15 @@ std::string convert(const ConfigNode& n, const ParamSpec& spec, const fs::path& 
   return "unsupported type";
 }
 
-void validate_params(ValidatedStage& vs, const PipelineSpec& spec, Diagnostics& d) {
+// What validate_params could not give a stage: parameters whose value was refused, and whether a
+// required one is missing altogether.
+struct ParamGaps {
+  std::vector<std::string> refused;
+  bool required_missing = false;
+};
+
+ParamGaps validate_params(ValidatedStage& vs, const PipelineSpec& spec, Diagnostics& d) {
+  ParamGaps gaps;
   const StageConfig& st = vs.config;
   const Contract& c = vs.info->contract;
   StageScope scope{d, st};
@@ -201,10 +210,12 @@ void validate_params(ValidatedStage& vs, const PipelineSpec& spec, Diagnostics& 
     ParamValue v;
     if (auto e = convert(value, *p, base, v); !e.empty()) {
       scope.error(value.where, fmt::format("params.{} = {}; {} ({})", key, shown(value), e, to_string(p->type())));
+      gaps.refused.push_back(key);
       continue;
     }
     if (auto e = p->check(v); !e.empty()) {
       scope.error(value.where, fmt::format("params.{} = {}; {}", key, shown(value), e));
+      gaps.refused.push_back(key);
       continue;
     }
     vs.params.set(key, Params::Entry{std::move(v), value.where, false});
@@ -215,6 +226,7 @@ void validate_params(ValidatedStage& vs, const PipelineSpec& spec, Diagnostics& 
       scope.error(st.where, fmt::format("params.{} is required ({}{}{})", p.name(), to_string(p.type()),
                                         p.unit_text().empty() ? "" : ", " + p.unit_text(),
                                         p.doc_text().empty() ? "" : ": " + p.doc_text()));
+      gaps.required_missing = true;
       continue;
     }
     ParamValue v = *p.default_val();
@@ -224,22 +236,47 @@ void validate_params(ValidatedStage& vs, const PipelineSpec& spec, Diagnostics& 
     }
     vs.params.set(p.name(), Params::Entry{std::move(v), {}, true});
   }
+  return gaps;
 }
 
-void run_validate_hook(ValidatedStage& vs, Diagnostics& d) {
-  if (!vs.info->validate) return;
+// The parameters the stage's own cross-checks see: the refused ones stand in with their defaults,
+// so that every other mistake is reported in the same run. Empty when a refused parameter has
+// no default.
+std::optional<Params> params_for_cross_checks(const ValidatedStage& vs, const ParamGaps& gaps) {
+  Params params = vs.params;
+  for (const auto& name : gaps.refused) {
+    const ParamSpec* p = vs.info->contract.find_param(name);
+    if (!p || !p->default_val()) return std::nullopt;
+    params.set(name, Params::Entry{*p->default_val(), {}, true});
+  }
+  return params;
+}
+
+void run_validate_hook(const ValidatedStage& vs, const ParamGaps& gaps, Diagnostics& d) {
+  if (!vs.info->validate || gaps.required_missing) return;
+  std::optional<Params> params = params_for_cross_checks(vs, gaps);
+  if (!params) return;
+  const bool substituted = !gaps.refused.empty();
+  const auto is_refused = [&](const std::string& name) {
+    return std::find(gaps.refused.begin(), gaps.refused.end(), name) != gaps.refused.end();
+  };
   StageScope scope{d, vs.config};
   std::vector<ParamIssue> issues;
-  detail::Outcome o = vs.info->validate(vs.params, issues);
-  if (!o.ok) scope.error({}, "parameter check failed: " + o.message);
+  detail::Outcome o = vs.info->validate(*params, issues);
+  // With defaults standing in, a failing check says nothing about what the user wrote.
+  if (!o.ok && !substituted) scope.error({}, "parameter check failed: " + o.message);
   for (const auto& issue : issues) {
+    if (is_refused(issue.param)) continue;  // already reported with the value the user gave
     SourceLocation at = vs.config.where;
     std::string msg = issue.message;
-    if (!issue.param.empty() && vs.params.has(issue.param)) {
-      const auto& e = vs.params.entry(issue.param);
+    if (!issue.param.empty() && params->has(issue.param)) {
+      const auto& e = params->entry(issue.param);
       if (e.where.known()) at = e.where;
       msg = fmt::format("params.{} = {}; {}", issue.param, to_string(e.value), issue.message);
     }
+    if (substituted)
+      msg += fmt::format(" (checked with the default of params.{} in place of the value refused above)",
+                         fmt::join(gaps.refused, ", params."));
     scope.error(at, msg);
   }
 }
@@ -306,11 +343,10 @@ class PipelineValidator {
         stages_.push_back(ValidatedStage{nullptr, st, {}, {}, {}, {}});
         continue;
       }
-      // A stage whose own parameters were refused gets no cross-parameter check: its parameters
-      // are incomplete, and the check would only report the one already refused as missing.
-      const std::size_t before = d_.size();
-      validate_params(vs, spec_, d_);
-      if (d_.size() == before) run_validate_hook(vs, d_);
+      // Every configuration error in one run: the stage's cross-checks run even when some of its
+      // parameters were refused, with those parameters' defaults in their place.
+      const ParamGaps gaps = validate_params(vs, spec_, d_);
+      run_validate_hook(vs, gaps, d_);
       stages_.push_back(std::move(vs));
     }
   }

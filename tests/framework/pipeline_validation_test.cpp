@@ -149,6 +149,39 @@ TEST(PipelineValidation, ARefusedParameterIsReportedOnceNotAgainByTheCrossFieldC
   EXPECT_FALSE(has(d, "parameter check failed")) << d.str();
 }
 
+TEST(PipelineValidation, CrossFieldRulesRunBesideARefusedParameterWithItsDefault) {
+  // Every mistake in one run: margin is out of its range, and low/high break the stage's own rule.
+  Diagnostics d = problems(std::string(kHeader) + R"(stages:
+  - name: src
+    type: fixture.counter
+  - name: w
+    type: fixture.window
+    inputs: {in: src.out}
+    params: {low: 5, high: 2, margin: -1}
+)");
+  EXPECT_TRUE(has(d, "params.margin = -1; must be >= 0")) << d.str();
+  EXPECT_TRUE(has(d, "params.high = 2; must be greater than low (checked with the default of params.margin in "
+                     "place of the value refused above)"))
+      << d.str();
+  EXPECT_EQ(d.size(), 2u) << d.str();
+}
+
+TEST(PipelineValidation, ARefusedParameterIsNotReportedAgainByTheCrossFieldRuleOnItsDefault) {
+  // The default margin (0) with low = high breaks the margin rule too; only the user's mistakes show.
+  Diagnostics d = problems(std::string(kHeader) + R"(stages:
+  - name: src
+    type: fixture.counter
+  - name: w
+    type: fixture.window
+    inputs: {in: src.out}
+    params: {low: 1, high: 1, margin: -1}
+)");
+  EXPECT_TRUE(has(d, "params.margin = -1; must be >= 0")) << d.str();
+  EXPECT_TRUE(has(d, "params.high = 1; must be greater than low")) << d.str();
+  EXPECT_FALSE(has(d, "must be less than half")) << d.str();
+  EXPECT_EQ(d.size(), 2u) << d.str();
+}
+
 TEST(PipelineValidation, CatchesAStreamNobodyProduces) {
   Diagnostics d = problems(std::string(kHeader) + R"(stages:
   - name: src
