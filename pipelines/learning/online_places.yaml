@@ -6,11 +6,12 @@ description: >
   best (docs/learning.md, "Still places"). N-expert: experts.still_places, which needs no tracks.
   A cluster becomes a negative where a place of the floor has been seen for 60 s, every view of
   it within its largest (the union of the views at most 5 cm wider or deeper), one sample a
-  second a place; a place outlives the occlusions that end the tracks of still objects in a
+  second a place (and every scan where the model calls it human); a place outlives the occlusions that end the tracks of still objects in a
   crowd, so most of the hall's furniture gives negatives, not only the few objects where nobody
   passes. A walker drags its place along, so a person who walked in and stopped never qualifies.
   P-expert: every cluster of a human-like trajectory whose height is within 0.3 m of the
-  track's median (not parts of people). The learner keeps every 4th place and track out of
+  track's median (not parts of people) and whose width is within a factor 1.3 of its median (not
+  a person merged with a neighbour). The learner keeps every 4th place and track out of
   training, and a retrained model replaces the one in use only if its mean log-likelihood on
   those long-evidence samples and the hand labels is no worse. Nothing reads the truth.
 seed: 2020
@@ -51,11 +52,12 @@ stages:
   - name: p_expert
     type: experts.p
     inputs: {tracks: track.tracks, detections: classify.detections}
-    params: {require_human: false, max_height_change: 0.3}
+    params: {require_human: false, max_height_change: 0.3, max_width_ratio: 1.3}
   - name: n_expert
     type: experts.still_places
     inputs: {detections: classify.detections}
-    params: {require_human: false, min_still_time: 60, extent_margin: 0.05, min_sample_interval: 1.0}
+    params: {require_human: false, min_still_time: 60, extent_margin: 0.05, min_sample_interval: 1.0,
+             every_correction: true}
   - name: learner
     type: learning.batch
     inputs: {initial: seed_labels.samples, positive: p_expert.samples, negative: n_expert.samples}

@@ -36,6 +36,7 @@ tx::PositiveRules positive_rules_from(const Params& p) {
   r.per_cluster_variance = p.get<bool>("per_cluster_variance");
   r.carry_time = p.get<double>("carry_time");
   r.max_height_change = p.get<double>("max_height_change");
+  r.max_width_ratio = p.get<double>("max_width_ratio");
   r.min_probability = p.get<double>("min_probability");
   return r;
 }
@@ -70,6 +71,11 @@ void PositiveExpertStage::declare(Contract& c) {
       .doc("a cluster whose box height differs from the median of the track's buffered clusters by more than "
            "this is no sample: a part of a person, or a person merged with what stood beside them (0: no such "
            "test, the paper)");
+  c.param<double>("max_width_ratio", 0.0)
+      .at_least(0)
+      .doc("a cluster whose box's horizontal diagonal is more than this many times the median of the track's "
+           "buffered clusters, or less than its inverse, is no sample: a person merged with a neighbour or with "
+           "what they passed, or a sliver of one (0: no such test, the paper; otherwise >= 1)");
   c.param<double>("min_probability", 0.0)
       .range(0, 1)
       .doc("agreement: a cluster the classifier gave a P(human) below this is held back, not given out: the model "
@@ -145,6 +151,9 @@ void PositiveExpertStage::validate(const Params& p, std::vector<ParamIssue>& iss
   validate_motion_tests(p, issues);
   if (p.get<double>("min_probability") >= 1)
     issues.push_back({"min_probability", "must be below 1: every cluster would be held back"});
+  const double ratio = p.get<double>("max_width_ratio");
+  if (ratio > 0 && ratio < 1)
+    issues.push_back({"max_width_ratio", "must be 0 (no test) or at least 1: a ratio below 1 refuses every cluster"});
 }
 
 template <>
@@ -213,6 +222,7 @@ nlohmann::json TrajectoryExpertStage<K>::metrics() const {
     m["failed"]["never_human"] = expert_->counters().failed_never_human;
     m["carried"] = expert_->counters().carried;
     m["inconsistent_height"] = expert_->counters().inconsistent_height;
+    m["inconsistent_width"] = expert_->counters().inconsistent_width;
   }
   return m;
 }

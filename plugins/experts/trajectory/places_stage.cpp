@@ -63,6 +63,10 @@ void StillPlacesStage::declare(Contract& c) {
       .unit("s")
       .doc("at least this long between two samples of one place, so that it gives different moments rather than "
            "near-copies of consecutive scans");
+  c.param<bool>("every_correction", false)
+      .doc("a cluster classified human at a still place (a false positive corrected) is a sample at every scan; "
+           "min_sample_interval then spaces out only the clusters that are already right (false: it spaces out "
+           "all of them)");
   c.param<std::int64_t>("max_place_samples", 0)
       .at_least(0)
       .doc("samples one place gives in all (0: no limit)");
@@ -80,6 +84,7 @@ void StillPlacesStage::open(StageContext& ctx, const Params& p) {
   require_human_ = p.get<bool>("require_human");
   max_probability_ = p.get<double>("max_probability");
   min_interval_ = p.get<double>("min_sample_interval");
+  every_correction_ = p.get<bool>("every_correction");
   max_place_samples_ = std::uint64_t(p.get<std::int64_t>("max_place_samples"));
   features_ = {};
   features_.announce(ctx.input_features("detections"));
@@ -120,8 +125,11 @@ bool StillPlacesStage::gives_sample(const Detections& d, std::size_t k, const tx
   if (d.probability[k] > max_probability_) return ++contradicted_, false;  // NaN (no model yet) passes
   PlaceSamples& s = given_[v.place];
   if (max_place_samples_ > 0 && s.given >= max_place_samples_) return ++capped_, false;
-  if (s.given > 0 && d.header.stamp - s.last_stamp < min_interval_) return ++spaced_out_, false;
+  const bool correction = d.human[k] != 0;
+  if (!(every_correction_ && correction) && s.given > 0 && d.header.stamp - s.last_stamp < min_interval_)
+    return ++spaced_out_, false;
   s.given++, s.last_stamp = d.header.stamp;
+  corrections_ += correction;
   return true;
 }
 
@@ -148,7 +156,8 @@ nlohmann::json StillPlacesStage::metrics() const {
           {"not_human", not_human_},
           {"contradicted", contradicted_},
           {"spaced_out", spaced_out_},
-          {"capped", capped_}};
+          {"capped", capped_},
+          {"corrections", corrections_}};
 }
 
 }  // namespace pnlidar::plugins::trajectory

@@ -37,10 +37,11 @@ class StillPlacesStage : public Stage {
   FeatureSetGuard features_;
   bool require_human_ = true;
   double max_probability_ = 1.0, min_interval_ = 0.0;
+  bool every_correction_ = false;
   std::uint64_t max_place_samples_ = 0;
   std::unordered_map<std::int64_t, PlaceSamples> given_;  // per place that gave samples
   std::uint64_t frames_ = 0, batches_ = 0, samples_ = 0, not_human_ = 0, contradicted_ = 0, spaced_out_ = 0,
-                capped_ = 0;
+                capped_ = 0, corrections_ = 0;
   // Reused between frames.
   std::vector<tx::Footprint> footprints_;
   std::vector<tx::PlaceVerdict> verdicts_;

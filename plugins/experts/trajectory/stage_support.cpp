@@ -99,6 +99,7 @@ tx::TrackEntry entry_of(const TrackPoint& p, const Detections& d) {
   if (d.clusters && std::size_t(p.cluster) < d.clusters->boxes.size()) {
     const Box3& box = d.clusters->boxes[std::size_t(p.cluster)];
     e.height = box.max[2] - box.min[2];
+    e.width = std::hypot(box.max[0] - box.min[0], box.max[1] - box.min[1]);
     set_footprint(e, box, d.header);
   }
   return e;

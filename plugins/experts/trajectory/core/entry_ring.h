@@ -23,6 +23,7 @@ struct TrackEntry {
   std::int32_t cluster = -1;   // index in that frame's cluster list
   float probability = std::numeric_limits<float>::quiet_NaN();  // P(human); NaN without a model
   float height = 0;            // m: the cluster's box height (0: unknown)
+  float width = 0;             // m: the horizontal diagonal of the cluster's box (0: unknown)
   // The cluster's box on the floor, in the world frame (axis-aligned there), when known.
   bool has_footprint = false;
   double min_x = 0, max_x = 0, min_y = 0, max_y = 0;  // m

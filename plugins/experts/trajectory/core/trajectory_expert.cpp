@@ -80,8 +80,10 @@ void TrajectoryExpert::judge(std::int64_t id, Track& t) {
       rules_);
   t.accepted_now = v.accepted;
   if (!v.judged) return;
-  if (const auto* p = std::get_if<PositiveRules>(&rules_); p && p->max_height_change > 0)
-    median_height_ = median_height(t.ring);
+  if (const auto* p = std::get_if<PositiveRules>(&rules_)) {
+    if (p->max_height_change > 0) median_height_ = median_height(t.ring);
+    if (p->max_width_ratio > 0) median_width_ = median_width(t.ring);
+  }
   if (!v.accepted)
     t.accepted_since = -1;
   else if (t.accepted_since < 0)
@@ -124,6 +126,10 @@ bool TrajectoryExpert::offer(std::int64_t id, Track& t, std::size_t i) {
           if (!positive_sample(e, r)) return false;
           if (!consistent_height(e, median_height_, r)) {
             ++counters_.inconsistent_height;
+            return false;
+          }
+          if (!consistent_width(e, median_width_, r)) {
+            ++counters_.inconsistent_width;
             return false;
           }
         } else {

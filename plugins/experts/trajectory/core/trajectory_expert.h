@@ -42,6 +42,7 @@ struct ExpertCounters {
   std::uint64_t spaced_out = 0;  // entries of accepted stretches skipped by min_interval
   std::uint64_t carried = 0;     // P-expert: samples of tracks no longer accepted (carry_time)
   std::uint64_t inconsistent_height = 0;  // P-expert: clusters refused by max_height_change
+  std::uint64_t inconsistent_width = 0;   // P-expert: clusters refused by max_width_ratio
   // Clusters held back because the classifier contradicted the label with high confidence
   // (min_probability, max_probability); each cluster counted once.
   std::uint64_t contradicted = 0;
@@ -115,6 +116,7 @@ class TrajectoryExpert {
   std::map<std::int64_t, Track> tracks_;  // ordered: samples come out in a fixed order
   std::vector<EntryRing> spare_rings_;    // storage of forgotten tracks, for the next ones
   double median_height_ = 0;  // P-expert: of the track being judged (max_height_change)
+  double median_width_ = 0;   // P-expert: of the track being judged (max_width_ratio)
   std::vector<ExpertSample> samples_;
   std::vector<float> sample_rows_;
   ExpertCounters counters_;

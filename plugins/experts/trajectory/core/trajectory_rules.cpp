@@ -38,6 +38,7 @@ std::optional<std::string> PositiveRules::problem() const {
   if (min_speed > max_speed) return "min_speed exceeds max_speed: no speed is human-like";
   if (!(carry_time >= 0)) return "carry_time must be >= 0";
   if (!(max_height_change >= 0)) return "max_height_change must be >= 0";
+  if (!(max_width_ratio == 0 || max_width_ratio >= 1)) return "max_width_ratio must be 0 (off) or >= 1";
   if (!(min_probability >= 0 && min_probability < 1)) return "min_probability must be in [0, 1)";
   return std::nullopt;
 }
@@ -153,20 +154,35 @@ bool positive_sample(const TrackEntry& e, const PositiveRules& rules) {
   return !rules.per_cluster_variance || e.variance() <= rules.max_variance;
 }
 
-double median_height(const EntryRing& ring) {
-  std::vector<float> heights;
-  heights.reserve(ring.size());
+namespace {
+
+// The median of one known (> 0) size of the ring's clusters; 0 when none is known.
+double median_size(const EntryRing& ring, float TrackEntry::*size) {
+  std::vector<float> known;
+  known.reserve(ring.size());
   for (std::size_t i = 0; i < ring.size(); ++i)
-    if (ring[i].height > 0) heights.push_back(ring[i].height);
-  if (heights.empty()) return 0;
-  const auto mid = heights.begin() + std::ptrdiff_t(heights.size() / 2);
-  std::nth_element(heights.begin(), mid, heights.end());
+    if (ring[i].*size > 0) known.push_back(ring[i].*size);
+  if (known.empty()) return 0;
+  const auto mid = known.begin() + std::ptrdiff_t(known.size() / 2);
+  std::nth_element(known.begin(), mid, known.end());
   return *mid;
 }
+
+}  // namespace
+
+double median_height(const EntryRing& ring) { return median_size(ring, &TrackEntry::height); }
+
+double median_width(const EntryRing& ring) { return median_size(ring, &TrackEntry::width); }
 
 bool consistent_height(const TrackEntry& e, double median, const PositiveRules& rules) {
   if (rules.max_height_change <= 0 || median <= 0 || e.height <= 0) return true;
   return std::abs(double(e.height) - median) <= rules.max_height_change;
+}
+
+bool consistent_width(const TrackEntry& e, double median, const PositiveRules& rules) {
+  if (rules.max_width_ratio <= 0 || median <= 0 || e.width <= 0) return true;
+  const double w = e.width;
+  return w <= rules.max_width_ratio * median && w * rules.max_width_ratio >= median;
 }
 
 bool negative_sample(const TrackEntry& e, const NegativeRules& rules) {

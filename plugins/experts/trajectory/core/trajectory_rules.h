@@ -63,6 +63,11 @@ struct PositiveRules {
   // this is not a sample: a part of a person (legs, a torso cut at a ring border) or a person
   // merged with what stood beside them is not what the track is. 0: no such test (the paper).
   double max_height_change = 0;  // m
+  // A cluster wider than this many times the median width of the track's buffered clusters, or
+  // narrower than its inverse, is not a sample: a person merged with a neighbour or with what
+  // they passed, or a sliver of one. Width: the horizontal diagonal of the cluster's box.
+  // 0: no such test (the paper).
+  double max_width_ratio = 0;
   // Agreement: a cluster the classifier called human with a probability below this is held back,
   // not given out. The model in use contradicts the expert with high confidence there: parts of
   // people and trolleys on a walker's track, not the missed people near the boundary that the
@@ -145,8 +150,12 @@ Verdict judge_negative(const EntryRing& ring, const NegativeRules& rules);
 bool positive_sample(const TrackEntry& e, const PositiveRules& rules);
 // The median height of the ring's clusters with a known height (0: none known).
 double median_height(const EntryRing& ring);
+// The same for the width (TrackEntry::width).
+double median_width(const EntryRing& ring);
 // max_height_change's test for entry e of a track whose median height is `median`.
 bool consistent_height(const TrackEntry& e, double median, const PositiveRules& rules);
+// max_width_ratio's test for entry e of a track whose median width is `median`.
+bool consistent_width(const TrackEntry& e, double median, const PositiveRules& rules);
 bool negative_sample(const TrackEntry& e, const NegativeRules& rules);
 // Whether the classifier's P(human) for e contradicts the expert's label beyond the rules'
 // bound (min_probability, max_probability). A cluster seen without a model never is.

@@ -266,6 +266,10 @@ TEST(ExpertStages, RefuseBrokenParameters) {
   EXPECT_FALSE(testing::StageHarness::validate(stage("experts.p", "min_probability: 1")).empty());
   EXPECT_FALSE(testing::StageHarness::validate(stage("experts.n", "max_probability: 0")).empty());
   EXPECT_TRUE(testing::StageHarness::validate(stage("experts.p", "min_probability: 0.05")).empty());
+  EXPECT_FALSE(testing::StageHarness::validate(stage("experts.p", "max_width_ratio: 0.5")).empty());
+  EXPECT_FALSE(testing::StageHarness::validate(stage("experts.p", "max_width_ratio: -1")).empty());
+  EXPECT_TRUE(testing::StageHarness::validate(stage("experts.p", "max_width_ratio: 1.3")).empty());
+  EXPECT_FALSE(testing::StageHarness::validate(stage("experts.still_places", "every_correction: 3")).empty());
   EXPECT_TRUE(testing::StageHarness::validate(stage("experts.n", "max_probability: 0.9")).empty());
 }
 

@@ -69,6 +69,20 @@ TEST(StillPlacesStage, WithoutRequireHumanTakesEveryStillClusterAndCapsEachPlace
   EXPECT_GT(h.metrics()["expert"]["capped"].get<int>(), 0);
 }
 
+TEST(StillPlacesStage, EveryCorrectionGivesAFalsePositiveAtEveryScanAndSpacesOutTheRest) {
+  // From 2.0 s to 3.9 s: the object classified human (cluster 0) at each of the 20 scans; the one
+  // classified not human (cluster 2) once a second, at 2 and 3 s.
+  testing::StageHarness h(stage("experts.still_places",
+                                "min_still_time: 2, require_human: false, min_sample_interval: 0.95, "
+                                "every_correction: true"));
+  const Collected c = run(h, 0, 40);
+  std::size_t of_human = 0, of_other = 0;
+  for (const auto& o : c.origins()) (o.cluster == 0 ? of_human : of_other)++;
+  EXPECT_EQ(of_human, 20u);
+  EXPECT_EQ(of_other, 2u);
+  EXPECT_EQ(h.metrics()["expert"]["corrections"], 20);
+}
+
 TEST(StillPlacesStage, AgreementHoldsBackWhatTheModelIsSureIsAPerson) {
   testing::StageHarness h(stage("experts.still_places", "min_still_time: 2, max_probability: 0.8"));
   EXPECT_EQ(run(h, 0, 40).rows(), 0u);  // cluster 0 has P(human) = 0.9

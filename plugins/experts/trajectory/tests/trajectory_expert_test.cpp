@@ -180,6 +180,38 @@ TEST(PositiveExpert, MaxHeightChangeRefusesAClusterUnlikeTheRestOfItsTrack) {
   EXPECT_GE(refused, 5u);  // offered again at each judgement, as the median may change
 }
 
+TEST(PositiveExpert, MaxWidthRatioRefusesAClusterMergedWithANeighbourOrASliver) {
+  // A walker 0.6 m across whose cluster is merged with a passer-by (1.3 m) at frames 40 to 44
+  // and is a sliver (0.25 m) at frames 50 and 51.
+  auto run = [](double ratio) {
+    PositiveRules rules = walking_rules();
+    rules.max_width_ratio = ratio;
+    TrajectoryExpert x(rules, 600);
+    std::vector<Emitted> all;
+    for (std::size_t k = 0; k < 60; ++k) {
+      TrackEntry e = walking_entry(k, 1.0, 0.0, 0.01, k == 10);
+      e.width = k >= 40 && k < 45 ? 1.3f : k == 50 || k == 51 ? 0.25f : 0.6f;
+      const auto out = step(x, k, {{7, e}});
+      all.insert(all.end(), out.begin(), out.end());
+    }
+    return std::make_pair(sequences(all), x.counters().inconsistent_width);
+  };
+  const auto [plain, none] = run(0);
+  EXPECT_EQ(plain.size(), 59u);
+  EXPECT_EQ(none, 0u);
+  const auto [checked, refused] = run(1.5);
+  EXPECT_EQ(checked.size(), 52u);
+  for (std::uint64_t k : {40, 41, 42, 43, 44, 50, 51}) EXPECT_EQ(checked.count(k), 0u) << k;
+  EXPECT_GE(refused, 7u);
+  // Within the ratio both ways: a cluster 1.4 times as wide, or 1/1.4, stays a sample.
+  const auto [loose, kept] = run(2.5);
+  EXPECT_EQ(loose.size(), 59u);
+  EXPECT_EQ(kept, 0u);
+  PositiveRules bad = walking_rules();
+  bad.max_width_ratio = 0.5;
+  EXPECT_THROW(TrajectoryExpert(bad, 600), std::invalid_argument);
+}
+
 TEST(TrajectoryExpert, EvidenceIsTheUnbrokenWalkForPositivesAndTheStillnessSinceBirthForNegatives) {
   TrajectoryExpert p(walking_rules(), 600);
   const auto walked = run_walker(p, 60, {10});
