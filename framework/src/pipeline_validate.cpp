@@ -168,6 +168,16 @@ std::string convert(const ConfigNode& n, const ParamSpec& spec, const fs::path& 
   return "unsupported type";
 }
 
+// A parameter's default as an entry; a relative default path is relative to the pipeline file.
+Params::Entry default_entry(const ParamSpec& p, const PipelineSpec& spec) {
+  ParamValue v = *p.default_val();
+  if (p.type() == ParamType::Path) {
+    const auto& s = std::get<std::string>(v);
+    if (!s.empty() && fs::path(s).is_relative()) v = (spec.dir / s).lexically_normal().string();
+  }
+  return Params::Entry{std::move(v), {}, true};
+}
+
 // What validate_params could not give a stage: parameters whose value was refused, and whether a
 // required one is missing altogether.
 struct ParamGaps {
@@ -229,12 +239,7 @@ ParamGaps validate_params(ValidatedStage& vs, const PipelineSpec& spec, Diagnost
       gaps.required_missing = true;
       continue;
     }
-    ParamValue v = *p.default_val();
-    if (p.type() == ParamType::Path) {
-      const auto& s = std::get<std::string>(v);
-      if (!s.empty() && fs::path(s).is_relative()) v = (spec.dir / s).lexically_normal().string();
-    }
-    vs.params.set(p.name(), Params::Entry{std::move(v), {}, true});
+    vs.params.set(p.name(), default_entry(p, spec));
   }
   return gaps;
 }
@@ -242,19 +247,20 @@ ParamGaps validate_params(ValidatedStage& vs, const PipelineSpec& spec, Diagnost
 // The parameters the stage's own cross-checks see: the refused ones stand in with their defaults,
 // so that every other mistake is reported in the same run. Empty when a refused parameter has
 // no default.
-std::optional<Params> params_for_cross_checks(const ValidatedStage& vs, const ParamGaps& gaps) {
+std::optional<Params> params_for_cross_checks(const ValidatedStage& vs, const ParamGaps& gaps,
+                                             const PipelineSpec& spec) {
   Params params = vs.params;
   for (const auto& name : gaps.refused) {
     const ParamSpec* p = vs.info->contract.find_param(name);
     if (!p || !p->default_val()) return std::nullopt;
-    params.set(name, Params::Entry{*p->default_val(), {}, true});
+    params.set(name, default_entry(*p, spec));
   }
   return params;
 }
 
-void run_validate_hook(const ValidatedStage& vs, const ParamGaps& gaps, Diagnostics& d) {
+void run_validate_hook(const ValidatedStage& vs, const ParamGaps& gaps, const PipelineSpec& spec, Diagnostics& d) {
   if (!vs.info->validate || gaps.required_missing) return;
-  std::optional<Params> params = params_for_cross_checks(vs, gaps);
+  std::optional<Params> params = params_for_cross_checks(vs, gaps, spec);
   if (!params) return;
   const bool substituted = !gaps.refused.empty();
   const auto is_refused = [&](const std::string& name) {
@@ -346,7 +352,7 @@ class PipelineValidator {
       // Every configuration error in one run: the stage's cross-checks run even when some of its
       // parameters were refused, with those parameters' defaults in their place.
       const ParamGaps gaps = validate_params(vs, spec_, d_);
-      run_validate_hook(vs, gaps, d_);
+      run_validate_hook(vs, gaps, spec_, d_);
       stages_.push_back(std::move(vs));
     }
   }
