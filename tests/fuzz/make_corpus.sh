@@ -98,7 +98,7 @@ train paper random_trees random_trees_paper_71 classify.trees=4 classify.max_dep
 # 5. Shipped pipelines, scenarios and sweeps.
 say "pipelines, scenarios, sweeps"
 for p in demo.yaml segmentation/four_clusterers.yaml segmentation/kitti.yaml classification/offline_svm.yaml \
-         learning/online_stationary.yaml learning/online_moving.yaml tracking/people.yaml ros/live.yaml \
+         learning/online_stationary.yaml learning/online_moving.yaml learning/online_places.yaml tracking/people.yaml ros/live.yaml \
          ros/train_model.yaml bench/refine.yaml; do
   cp "$root/pipelines/$p" "$corpus/pipeline_yaml/$(echo "$p" | tr / _)"
 done
