@@ -128,7 +128,7 @@ StageConfig read_stage_config(const ConfigNode& n, std::size_t index, Diagnostic
   return st;
 }
 
-// One <stage>.<param>=<value> (or <stage>.type=<type>) written at `at`.
+// One <stage>.<param>=<value> (or <stage>.type=<type>, <stage>.inputs.<port>=<stream>) written at `at`.
 
 namespace {
 
@@ -346,13 +346,38 @@ void apply_overrides(PipelineSpec& spec, const std::vector<std::string>& sets, D
   }
 }
 
+namespace {
+
+// <stage>.inputs.<port>=<stream>: feeds the port from another stream (or a port the stage did
+// not use yet), so that a pipeline extending another can put a stage in front of one.
+void rewire_input(StageConfig& target, const std::string& port, const std::string& stream,
+                  const SourceLocation& port_at, const SourceLocation& stream_at, Diagnostics& d) {
+  if (port.empty() || port.find('.') != std::string::npos) {
+    d.add(Diagnostic{port_at, target.name, target.type, "inputs.<port> names one input port"});
+    return;
+  }
+  if (stream.empty()) {
+    d.add(Diagnostic{stream_at, target.name, target.type, fmt::format("inputs.{} must name a stream", port)});
+    return;
+  }
+  for (auto& wire : target.inputs)
+    if (wire.port == port) {
+      wire.stream = stream, wire.where = stream_at;
+      return;
+    }
+  target.inputs.push_back(Wire{port, stream, stream_at});
+}
+
+}  // namespace
+
 void apply_override(PipelineSpec& spec, const std::string& arg, const SourceLocation& at, Diagnostics& d) {
   const std::string label = at.file;
   const int col0 = at.column - 1;
   auto eq = arg.find('=');
   auto dot = arg.find('.');
   if (eq == std::string::npos || dot == std::string::npos || dot > eq) {
-    d.add(at, fmt::format("'{}' is not of the form <stage>.<param>=<value> or <stage>.type=<type>", arg));
+    d.add(at, fmt::format("'{}' is not of the form <stage>.<param>=<value>, <stage>.type=<type> or "
+                          "<stage>.inputs.<port>=<stream>", arg));
     return;
   }
   std::string stage = arg.substr(0, dot);
@@ -377,6 +402,10 @@ void apply_override(PipelineSpec& spec, const std::string& arg, const SourceLoca
     target->type = value;
     target->type_where = value_at;
     target->type_overridden = true;
+    return;
+  }
+  if (key.starts_with("inputs.")) {
+    rewire_input(*target, key.substr(7), value, key_at, value_at, d);
     return;
   }
   if (key.starts_with("params.")) key = key.substr(7);

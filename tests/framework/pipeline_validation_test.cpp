@@ -431,6 +431,45 @@ stages:
             (dir.path() / "bases/data/x.txt").lexically_normal());
 }
 
+TEST(PipelineExtends, PutsAStageInFrontOfAnotherBySettingItsInput) {
+  testing::ScratchDir dir;
+  dir.write("base.yaml", kBase);
+  auto child = dir.write("variant.yaml", R"(schema: pnlidar.pipeline/v1
+extends: base.yaml
+set:
+  - scale.inputs.in=pre.out
+stages:
+  - name: pre
+    type: fixture.scale
+    inputs: {in: src.out}
+    params: {factor: 3}
+)");
+  StageRegistry registry;
+  ValidatedPipeline vp = load_file(child, registry);
+  const ValidatedStage* scale = nullptr;
+  for (const auto& s : vp.stages)
+    if (s.config.name == "scale") scale = &s;
+  ASSERT_TRUE(scale);
+  ASSERT_EQ(scale->config.inputs.size(), 1u);
+  EXPECT_EQ(scale->config.inputs[0].port, "in");
+  EXPECT_EQ(scale->config.inputs[0].stream, "pre.out");
+  EXPECT_EQ(scale->config.inputs[0].where.str(), child.string() + ":4:21");
+}
+
+TEST(PipelineExtends, ABadInputSetIsReportedWhereItIsWritten) {
+  testing::ScratchDir dir;
+  dir.write("base.yaml", kBase);
+  auto child = dir.write("variant.yaml", "schema: pnlidar.pipeline/v1\nextends: base.yaml\nset:\n"
+                                         "  - scale.inputs.in=nosuch.out\n  - scale.inputs.=src.out\n"
+                                         "  - scale.inputs.in=\n");
+  Diagnostics d = file_problems(child);
+  const std::string f = child.string();
+  EXPECT_TRUE(has(d, f + ":4:21:")) << d.str();
+  EXPECT_TRUE(has(d, "nosuch")) << d.str();
+  EXPECT_TRUE(has(d, f + ":5:11: stage 'scale' (fixture.scale): inputs.<port> names one input port")) << d.str();
+  EXPECT_TRUE(has(d, f + ":6:21: stage 'scale' (fixture.scale): inputs.in must name a stream")) << d.str();
+}
+
 TEST(PipelineExtends, ABadSetEntryIsReportedWhereItIsWritten) {
   testing::ScratchDir dir;
   dir.write("base.yaml", kBase);

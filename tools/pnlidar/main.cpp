@@ -30,7 +30,7 @@ struct Commands {
 // What validate and run both take: the pipeline and how to change it.
 void add_pipeline_arguments(CLI::App& command, RunOptions& run, const std::string& seed_help) {
   command.add_option("pipeline", run.pipeline, "Pipeline YAML file")->required();
-  command.add_option("--set", run.sets, "Override: <stage>.<param>=<value> or <stage>.type=<type>");
+  command.add_option("--set", run.sets, "Override: <stage>.<param>=<value>, <stage>.type=<type> or <stage>.inputs.<port>=<stream>");
   command.add_option("--seed", run.seed, seed_help);
 }
 

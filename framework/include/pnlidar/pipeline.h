@@ -63,8 +63,9 @@ PNLIDAR_API PipelineSpec parse_pipeline_file(const std::filesystem::path& file, 
 PNLIDAR_API PipelineSpec parse_pipeline_text(const std::string& text, const std::string& file_label,
                                              const std::filesystem::path& dir, Diagnostics& diags);
 
-// Applies `--set <stage>.<param>=<value>` and `--set <stage>.type=<type>` (values are YAML,
-// so lists work: --set f.features=[f1,f2]). Argument i is reported as "--set[i]:1:col".
+// Applies `--set <stage>.<param>=<value>`, `--set <stage>.type=<type>` and
+// `--set <stage>.inputs.<port>=<stream>` (values are YAML, so lists work:
+// --set f.features=[f1,f2]). Argument i is reported as "--set[i]:1:col".
 PNLIDAR_API void apply_overrides(PipelineSpec& spec, const std::vector<std::string>& sets,
                                  Diagnostics& diags);
 // One override, written at `at` (a file's `set:` item, a sweep axis value): messages point

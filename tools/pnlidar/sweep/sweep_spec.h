@@ -18,7 +18,7 @@ namespace pnlidar::sweep {
 inline constexpr const char* kSweepSchema = "pnlidar.sweep/v1";
 
 struct Override {
-  std::string text;  // <stage>.<param>=<value> or <stage>.type=<type>
+  std::string text;  // <stage>.<param>=<value>, <stage>.type=<type> or <stage>.inputs.<port>=<stream>
   SourceLocation where;
 };
 
