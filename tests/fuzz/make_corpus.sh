@@ -98,7 +98,8 @@ train paper random_trees random_trees_paper_71 classify.trees=4 classify.max_dep
 # 5. Shipped pipelines, scenarios and sweeps.
 say "pipelines, scenarios, sweeps"
 for p in demo.yaml segmentation/four_clusterers.yaml segmentation/kitti.yaml classification/offline_svm.yaml \
-         learning/online_stationary.yaml learning/online_moving.yaml learning/online_places.yaml tracking/people.yaml ros/live.yaml \
+         learning/online_stationary.yaml learning/online_moving.yaml learning/online_places.yaml \
+         learning/online_moving_places.yaml tracking/people.yaml ros/live.yaml \
          ros/train_model.yaml bench/refine.yaml; do
   cp "$root/pipelines/$p" "$corpus/pipeline_yaml/$(echo "$p" | tr / _)"
 done
@@ -146,7 +147,7 @@ say "dictionaries"
            fail skip_frame true false yes no on off null "~" '${PCD_DIR:-x}' '${X}' '${VAR:-../../sim}' '$$' \
            "- name: " "stages:\x0a  - name: a\x0a    type: " "inputs: {cloud: source.cloud}" "params: {" ".cloud" \
            ".clusters" ".features" ".detections" ".samples" ".tracks" ".truth" "[[0, 10, 1]]" "[0, -1]" \
-           "&a" "*a" "<<: *a" "!!str" "---" "..." "{}" "[]" '"' "'" ": " "- " "#"; do
+           "set:\x0a  - a.inputs.in=b.out" ".inputs." "&a" "*a" "<<: *a" "!!str" "---" "..." "{}" "[]" '"' "'" ": " "- " "#"; do
     printf 'kw="%s"\n' "${w//\"/\\\"}"
   done
   "$cli" plugins | awk 'NR > 1 {print $1}' > "$work/types.txt"
