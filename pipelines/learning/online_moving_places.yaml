@@ -24,3 +24,10 @@ stages:
   - name: localize
     type: localization.scan_match
     inputs: {cloud: source.cloud}
+  # How far the poses are from the truth, before and after the scan matcher (scores only).
+  - name: odometry_error
+    type: eval.localization
+    inputs: {cloud: source.cloud, truth: source.truth}
+  - name: pose_error
+    type: eval.localization
+    inputs: {cloud: localize.cloud, truth: source.truth}

@@ -82,6 +82,7 @@ class ScanMatchStage : public Stage {
 
   void reset() override {
     if (matcher_) matcher_->reset();
+    inliers_sum_ = points_sum_ = 0;
   }
 
   nlohmann::json metrics() const override {
