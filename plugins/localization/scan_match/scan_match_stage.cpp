@@ -20,7 +20,7 @@ class ScanMatchStage : public Stage {
   static void declare(Contract& c) {
     const loc::MatchRules d;
     c.doc("Scan-to-map matching: replaces the scan's odometry pose by one registered against a map of the earlier "
-          "scans (x, y, heading, fitted to the map's distance field)")
+          "scans (x, y, heading; point-to-line Gauss-Newton against the map's nearest points)")
         .category(Category::Filter);
     c.input<PointCloud>("cloud", "a scan (or a cloud derived from one) in the sensor frame; header.sensor_pose is "
                                  "the odometry (identity without one)");
@@ -34,7 +34,7 @@ class ScanMatchStage : public Stage {
     c.param<double>("max_range", d.max_range).above(0).unit("m").doc("farther points are not used");
     c.param<double>("cell", d.cell).above(0).unit("m").doc("the map's grid on the floor; the scan keeps one point per cell");
     c.param<double>("max_correspondence", d.max_correspondence).above(0).unit("m")
-        .doc("a scan point farther than this from the map does not pull the match (the distance field's truncation)");
+        .doc("a scan point farther than this from its nearest map point does not pull the match");
     c.param<double>("inlier_distance", d.inlier_distance).above(0).unit("m")
         .doc("a scan point this near the map after the match fits it");
     c.param<std::int64_t>("max_iterations", d.max_iterations).range(1, 1000).doc("ICP iterations at most");
@@ -131,6 +131,6 @@ class ScanMatchStage : public Stage {
 
 }  // namespace pnlidar::plugins
 
-PNLIDAR_PLUGIN(localization_scan_match, "Scan-to-map matching that corrects odometry drift (2-D, on a distance field)") {
+PNLIDAR_PLUGIN(localization_scan_match, "Scan-to-map matching that corrects odometry drift (x, y, heading)") {
   registrar.add<pnlidar::plugins::ScanMatchStage>("localization.scan_match");
 }

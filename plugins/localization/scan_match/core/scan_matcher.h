@@ -3,17 +3,18 @@
 // Scan-to-map matching on the floor: corrects a drifting odometry pose by registering each scan
 // against a map of the static structure built from earlier scans. The points in a height band
 // (by default the structure above people's heads, which moves for nobody) are projected onto
-// the floor; the map is a grid of the cells they have occupied, and each scan is fitted to the
-// map's distance field (x, y and heading; Gauss-Newton on the truncated distance of each point
-// to the nearest occupied cell, as the optimising scan matchers of 2-D SLAM do). PCL's
-// point-to-point ICP was tried first: 20-60 ms a scan and slow to converge along walls; the
-// distance field makes a scan a few table lookups per point and iteration.
+// the floor; the map keeps one point per occupied cell, with the normal of the line its
+// neighbours form. Each scan is fitted from the odometry's prediction for x, y and heading by
+// Gauss-Newton: point to line along the map's normal where there is one, point to point where
+// not. A table of every cell's nearest map point, rebuilt when the map grows or the robot has
+// moved, makes each correspondence one lookup. PCL's point-to-point ICP was tried first: 20-60
+// ms a scan and slow to converge along walls.
 //
 // The map is anchored at the first scan's pose and kept for the whole run, so a robot that
 // comes back to a place it has seen is matched against what it saw there: the drift does not
 // accumulate over loops as odometry's does.
 //
-// Framework-free: points in, a pose out; OpenCV's distance transform stays in the .cpp.
+// Framework-free: points in, a pose out (Eigen in the .cpp).
 
 #include <cstddef>
 #include <cstdint>
