@@ -3,6 +3,7 @@
 # plugin's folder (tests/architecture checks it). Every folder here is built, whichever
 # plugins are disabled.
 add_subdirectory(assignment)
+add_subdirectory(geometry)
 add_subdirectory(range_image)
 add_subdirectory(sample_files)
 add_subdirectory(scoring)

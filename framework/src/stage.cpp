@@ -1,5 +1,7 @@
 #include "pnlidar/stage.h"
 
+#include <cctype>
+
 #include <fmt/format.h>
 
 #include "pnlidar/plugin.h"
@@ -113,5 +115,17 @@ void FrameContext::output_packet(std::string_view port, Packet p, std::string_vi
 }
 
 void FrameContext::end_of_stream() { rt_.end_of_stream = true; }
+
+ParamIssue ParamIssue::from_named_problem(std::string_view problem) {
+  auto is_name_char = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.'; };
+  std::size_t end = 0;
+  while (end < problem.size() && is_name_char(problem[end])) ++end;
+  std::string_view rest = problem.substr(end);
+  if (end == 0 || rest.empty() || (rest[0] != ' ' && rest[0] != ':')) return {"", std::string(problem)};
+  if (rest[0] == ':') rest.remove_prefix(1);
+  while (!rest.empty() && rest[0] == ' ') rest.remove_prefix(1);
+  if (rest.empty()) return {"", std::string(problem)};
+  return {std::string(problem.substr(0, end)), std::string(rest)};
+}
 
 }  // namespace pnlidar

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "pnlidar/contract.h"
+#include "pnlidar/stage.h"
 #include "test_support.h"
 
 namespace fixture_placeholder {
@@ -58,6 +59,24 @@ TEST(DidYouMean, SuggestsCloseWordsOnly) {
   EXPECT_EQ(did_you_mean("tolerence", {"tolerance", "min_points"}), "tolerance");
   EXPECT_EQ(did_you_mean("zzz", {"tolerance", "min_points"}), "");
   EXPECT_EQ(did_you_mean("cluster.adaptive", {"clustering.adaptive", "sources.pcd"}), "clustering.adaptive");
+}
+
+
+TEST(ParamIssue, TakesTheParameterNameFromTheStartOfACoresProblem) {
+  const ParamIssue spaced = ParamIssue::from_named_problem("cell must be > 0");
+  EXPECT_EQ(spaced.param, "cell");
+  EXPECT_EQ(spaced.message, "must be > 0");
+  const ParamIssue colon = ParamIssue::from_named_problem("head_max_height: must be above head_min_height");
+  EXPECT_EQ(colon.param, "head_max_height");
+  EXPECT_EQ(colon.message, "must be above head_min_height");
+}
+
+TEST(ParamIssue, KeepsAProblemWithoutANameWhole) {
+  for (const char* text : {"", "cell", "  must be set", "(x) is wrong", "cell:"}) {
+    const ParamIssue issue = ParamIssue::from_named_problem(text);
+    EXPECT_EQ(issue.param, "") << text;
+    EXPECT_EQ(issue.message, text);
+  }
 }
 
 }  // namespace

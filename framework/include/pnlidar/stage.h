@@ -162,9 +162,14 @@ class PNLIDAR_API Stage {
 };
 
 // A problem found by a stage's static validate().
-struct ParamIssue {
+struct PNLIDAR_API ParamIssue {
   std::string param;  // the parameter it is about (its location is reported), or empty
   std::string message;
+
+  // A framework-free core's problem text that starts with the parameter's name, as
+  // "cell must be > 0" or "cell: must be > 0": an issue about that parameter, so that the
+  // error points at where the pipeline file sets it. Text without a name is kept whole.
+  static ParamIssue from_named_problem(std::string_view problem);
 };
 
 }  // namespace pnlidar

@@ -26,10 +26,8 @@ class RefineStage : public Stage {
   }
 
   static void validate(const Params& p, std::vector<ParamIssue>& issues) {
-    const std::string problem = config_of(p).problem();
-    if (problem.empty()) return;
-    const std::size_t colon = problem.find(':');
-    issues.push_back({problem.substr(0, colon), problem.substr(colon + 2)});
+    if (const std::string problem = config_of(p).problem(); !problem.empty())
+      issues.push_back(ParamIssue::from_named_problem(problem));
   }
 
   void open(StageContext&, const Params& p) override { refiner_ = refine::ClusterRefiner(config_of(p)); }

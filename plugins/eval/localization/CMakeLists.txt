@@ -1,6 +1,7 @@
 # eval.localization: the scans' pose error against the truth's sensor pose.
 add_library(pnlidar_localization_eval_core INTERFACE)
 target_include_directories(pnlidar_localization_eval_core INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(pnlidar_localization_eval_core INTERFACE pnlidar::geometry)
 
 pnlidar_add_plugin(eval_localization SOURCES localization_stage.cpp LIBRARIES pnlidar_localization_eval_core)
 

@@ -73,10 +73,7 @@ void StillPlacesStage::declare(Contract& c) {
 }
 
 void StillPlacesStage::validate(const Params& p, std::vector<ParamIssue>& issues) {
-  if (auto problem = place_rules_from(p).problem()) {
-    const std::string field = problem->substr(0, problem->find(' '));
-    issues.push_back({field, problem->substr(field.size() + 1)});
-  }
+  if (auto problem = place_rules_from(p).problem()) issues.push_back(ParamIssue::from_named_problem(*problem));
 }
 
 void StillPlacesStage::open(StageContext& ctx, const Params& p) {

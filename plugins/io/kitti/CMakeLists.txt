@@ -7,7 +7,7 @@ add_library(pnlidar_kitti_core STATIC
   core/kitti_truth.cpp
   core/kitti_velodyne.cpp)
 target_include_directories(pnlidar_kitti_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core/include")
-target_link_libraries(pnlidar_kitti_core PUBLIC Eigen3::Eigen PRIVATE pnlidar::io_common)
+target_link_libraries(pnlidar_kitti_core PUBLIC Eigen3::Eigen pnlidar::geometry PRIVATE pnlidar::io_common)
 pnlidar_core_library(pnlidar_kitti_core)
 
 pnlidar_add_plugin(io_kitti

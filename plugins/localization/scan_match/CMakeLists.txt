@@ -1,7 +1,7 @@
 # localization.scan_match: scan-to-map matching that corrects odometry drift.
 add_library(pnlidar_scan_match_core STATIC core/scan_matcher.cpp)
 target_include_directories(pnlidar_scan_match_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(pnlidar_scan_match_core PRIVATE Eigen3::Eigen)
+target_link_libraries(pnlidar_scan_match_core PUBLIC pnlidar::geometry PRIVATE Eigen3::Eigen)
 pnlidar_core_library(pnlidar_scan_match_core)
 
 pnlidar_add_plugin(localization_scan_match SOURCES scan_match_stage.cpp LIBRARIES pnlidar_scan_match_core)

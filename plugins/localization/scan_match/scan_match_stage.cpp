@@ -54,10 +54,7 @@ class ScanMatchStage : public Stage {
   }
 
   static void validate(const Params& p, std::vector<ParamIssue>& issues) {
-    if (auto problem = rules_from(p).problem()) {
-      const std::string field = problem->substr(0, problem->find(' '));
-      issues.push_back({field, problem->substr(field.size() + 1)});
-    }
+    if (auto problem = rules_from(p).problem()) issues.push_back(ParamIssue::from_named_problem(*problem));
   }
 
   void open(StageContext&, const Params& p) override { matcher_.emplace(rules_from(p)); }

@@ -10,7 +10,7 @@ add_library(pnlidar_ukf_tracker_core STATIC
   core/track_birth.cpp)
 add_library(pnlidar::ukf_tracker_core ALIAS pnlidar_ukf_tracker_core)
 target_include_directories(pnlidar_ukf_tracker_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/core/include")
-target_link_libraries(pnlidar_ukf_tracker_core PUBLIC pnlidar::assignment Eigen3::Eigen)
+target_link_libraries(pnlidar_ukf_tracker_core PUBLIC pnlidar::assignment pnlidar::geometry Eigen3::Eigen)
 pnlidar_core_library(pnlidar_ukf_tracker_core)
 
 pnlidar_add_plugin(trackers_ukf SOURCES ukf_tracker_stage.cpp LIBRARIES pnlidar::ukf_tracker_core)

@@ -9,6 +9,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "pnlidar/geometry/angles.h"
+
 namespace pnlidar::eval {
 
 struct PoseErrorSummary {
@@ -23,7 +25,7 @@ class PoseErrors {
   // One frame: estimated and true x, y (m) and heading (rad) in the same world frame.
   void add(double x, double y, double yaw, double true_x, double true_y, double true_yaw) {
     const double d = std::hypot(x - true_x, y - true_y);
-    const double turn = std::abs(std::remainder(yaw - true_yaw, 2.0 * M_PI));
+    const double turn = geometry::angle_between(yaw, true_yaw);
     distances_.push_back(d);
     sum_ += d, sum_sq_ += d * d, yaw_sum_ += turn;
     yaw_max_ = std::max(yaw_max_, turn);

@@ -8,11 +8,6 @@
 
 namespace pnlidar::kitti {
 
-double wrap_angle(double a) {
-  a = std::remainder(a, 2.0 * std::numbers::pi);  // [-pi, pi]
-  return a <= -std::numbers::pi ? a + 2.0 * std::numbers::pi : a;
-}
-
 LidarBox camera_to_lidar(const KittiObject& o, const KittiCalib& calib) {
   LidarBox b;
   const Eigen::Vector3d bottom = calib.to_velo(Eigen::Vector3d(o.x, o.y, o.z));

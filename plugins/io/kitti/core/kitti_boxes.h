@@ -4,6 +4,7 @@
 
 #include <array>
 
+#include "pnlidar/geometry/angles.h"
 #include "pnlidar/io/kitti_calib.h"
 #include "pnlidar/io/kitti_labels.h"
 
@@ -36,6 +37,6 @@ bool inside(const LidarBox& box, float x, float y, float z);
 void axis_aligned_bounds(const LidarBox& box, std::array<float, 3>& min, std::array<float, 3>& max);
 
 // Wraps an angle into (-pi, pi].
-double wrap_angle(double a);
+using geometry::wrap_angle;
 
 }  // namespace pnlidar::kitti

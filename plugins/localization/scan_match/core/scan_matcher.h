@@ -22,9 +22,16 @@
 #include <optional>
 #include <string>
 
-#include "pose2.h"
+#include "pnlidar/geometry/pose2.h"
 
 namespace pnlidar::localization {
+
+using geometry::Pose2;
+using geometry::between;
+using geometry::compose;
+using geometry::distance;
+using geometry::turn;
+using geometry::wrap_angle;
 
 struct MatchRules {
   double min_z = 1.2;                // m, sensor frame: lowest point used (above people's heads)

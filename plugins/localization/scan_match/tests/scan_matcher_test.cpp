@@ -219,14 +219,5 @@ TEST(MatchRules, NamesTheFirstRuleBroken) {
   }
 }
 
-TEST(Pose2, ComposeAndBetweenAreInverse) {
-  const Pose2 a{1.0, 2.0, 2.5}, b{-3.0, 0.5, -2.9};
-  const Pose2 back = compose(a, between(a, b));
-  EXPECT_NEAR(back.x, b.x, 1e-12);
-  EXPECT_NEAR(back.y, b.y, 1e-12);
-  EXPECT_NEAR(back.yaw, b.yaw, 1e-12);
-  EXPECT_NEAR(turn({0, 0, 3.1}, {0, 0, -3.1}), 2 * M_PI - 6.2, 1e-12);
-}
-
 }  // namespace
 }  // namespace pnlidar::localization

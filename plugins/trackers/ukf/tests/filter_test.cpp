@@ -14,15 +14,6 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-TEST(Angles, WrapIntoMinusPiPi) {
-  EXPECT_DOUBLE_EQ(wrap_angle(0.5), 0.5);
-  EXPECT_DOUBLE_EQ(wrap_angle(kPi), kPi);
-  EXPECT_NEAR(wrap_angle(-kPi), kPi, 1e-12);
-  EXPECT_NEAR(wrap_angle(3 * kPi / 2), -kPi / 2, 1e-12);
-  EXPECT_NEAR(wrap_angle(-7.0), -7.0 + 2 * kPi, 1e-12);
-  EXPECT_NEAR(wrap_angle(100.0), 100.0 - 16 * 2 * kPi, 1e-9);
-}
-
 TEST(ObservationModels, PolarIsRelativeToTheSensorPose) {
   const auto polar = ObservationModel::polar(0.02, 0.1);
   // The sensor at (1, 0) facing +y sees (1, 1) straight ahead, 1 m away.

@@ -7,20 +7,12 @@
 #include <cmath>
 #include <numbers>
 
+#include "pnlidar/geometry/angles.h"
 #include "pnlidar/trackers/tracking_types.h"
 
 namespace pnlidar::tracking {
 
-// The angle in (-pi, pi]. Differences of two wrapped bearings are within one turn, so the
-// branches handle them without the (slower) remainder.
-inline double wrap_angle(double a) {
-  constexpr double pi = std::numbers::pi;
-  if (a > -pi && a <= pi) return a;
-  if (a > pi && a <= 3 * pi) return a - 2 * pi;
-  if (a <= -pi && a > -3 * pi) return a + 2 * pi;
-  a = std::remainder(a, 2 * pi);
-  return a <= -std::numbers::pi ? a + 2 * std::numbers::pi : a;
-}
+using geometry::wrap_angle;  // into (-pi, pi]
 
 struct ObservationModel {
   ObservationKind kind = ObservationKind::Polar;

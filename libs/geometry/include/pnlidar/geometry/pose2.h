@@ -1,17 +1,17 @@
 #pragma once
 
 // A pose on the floor (x, y, heading) and the two operations odometry needs: chaining a motion
-// onto a pose, and the motion between two poses. Framework-free, header only.
+// onto a pose, and the motion between two poses. Header only.
 
 #include <cmath>
 
-namespace pnlidar::localization {
+#include "pnlidar/geometry/angles.h"
+
+namespace pnlidar::geometry {
 
 struct Pose2 {
   double x = 0, y = 0, yaw = 0;  // m, m, rad
 };
-
-inline double wrap_angle(double a) { return std::remainder(a, 2.0 * M_PI); }
 
 // `motion` expressed in `base`'s frame, applied after `base`.
 inline Pose2 compose(const Pose2& base, const Pose2& motion) {
@@ -28,6 +28,6 @@ inline Pose2 between(const Pose2& from, const Pose2& to) {
 }
 
 inline double distance(const Pose2& a, const Pose2& b) { return std::hypot(a.x - b.x, a.y - b.y); }
-inline double turn(const Pose2& a, const Pose2& b) { return std::abs(wrap_angle(a.yaw - b.yaw)); }
+inline double turn(const Pose2& a, const Pose2& b) { return angle_between(a.yaw, b.yaw); }
 
-}  // namespace pnlidar::localization
+}  // namespace pnlidar::geometry
