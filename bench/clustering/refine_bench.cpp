@@ -3,14 +3,21 @@
 // ground cut at z > -0.8 m (the paper's threshold, which leaves half of the floor), adaptive
 // clustering (the fast core), then the refinement with its defaults and with each rule off.
 // Every iteration refines the next scan, timed in thread CPU time; the counters give the
-// median ms per scan.
+// median ms per scan. The scans rotate, so each is refined with its cloud out of the core's
+// caches. The `pipeline_order` benchmark runs as a pipeline does instead: each scan is
+// clustered, then refined at once, both timed in the same iteration, so that the two medians
+// come from the same minutes of this machine. Each benchmark also prints a digest of its refined clusters over the 20
+// scans to stderr: a change meant only to make the refinement faster must leave it unchanged.
 //
 //   taskset -c 1 build/bin/refine_bench
 
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <cstdio>
 #include <ctime>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -33,13 +40,18 @@ struct Scan {
 using pnlidar::bench::thread_cpu_ms;
 double median(std::vector<double> v) { return pnlidar::bench::percentile(v, 0.5); }
 
+cl::AdaptiveConfig adaptive_config() {
+  cl::AdaptiveConfig config;
+  config.rings = cl::RingLayout(2.0, 0.1, 40.0);
+  config.limits = {5, 30000};
+  return config;
+}
+
 const std::vector<Scan>& scans() {
   static std::vector<Scan> set = [] {
     pnlidar::sim::Simulator simulator(
         pnlidar::sim::load_scenario(std::string(PNLIDAR_SIM_SCENARIO_DIR) + "/atrium_stationary.yaml"), 42);
-    cl::AdaptiveConfig config;
-    config.rings = cl::RingLayout(2.0, 0.1, 40.0);
-    config.limits = {5, 30000};
+    const cl::AdaptiveConfig config = adaptive_config();
     cl::FastAdaptive adaptive;
     pnlidar::sim::Frame frame;
     std::vector<Scan> out;
@@ -62,11 +74,36 @@ const std::vector<Scan>& scans() {
   return set;
 }
 
-void refine(benchmark::State& state, pnlidar::refine::RefineConfig config) {
+// FNV-1a over every scan's member indices and cluster ends, in order.
+struct Digest {
+  std::uint64_t value = 14695981039346656037ull;
+  void add(std::uint32_t v) {
+    for (int b = 0; b < 4; ++b) value = (value ^ ((v >> (8 * b)) & 0xffu)) * 1099511628211ull;
+  }
+  void add(const cl::Clusters& c) {
+    for (std::uint32_t i : c.indices) add(i);
+    for (std::uint32_t o : c.offsets) add(o);
+  }
+};
+
+// Refines every scan once (which also grows the refiner's buffers) and prints the digest.
+void print_digest(const char* name, pnlidar::refine::ClusterRefiner& refiner) {
+  cl::Clusters out;
+  Digest digest;
+  for (const Scan& s : scans()) {
+    refiner.refine(s.view(), s.clusters, out);
+    digest.add(out);
+  }
+  static std::set<std::string> printed;  // the library calls a benchmark more than once
+  if (printed.insert(name).second)
+    std::fprintf(stderr, "refine/%s: output digest %016llx\n", name, (unsigned long long)digest.value);
+}
+
+void refine(benchmark::State& state, const char* name, pnlidar::refine::RefineConfig config) {
   const auto& set = scans();
   pnlidar::refine::ClusterRefiner refiner(config);
+  print_digest(name, refiner);
   cl::Clusters out;
-  for (const Scan& s : set) refiner.refine(s.view(), s.clusters, out);  // buffers grown
   std::vector<double> ms, adaptive;
   std::size_t k = 0;
   for (auto _ : state) {
@@ -85,16 +122,41 @@ void refine(benchmark::State& state, pnlidar::refine::RefineConfig config) {
   state.counters["refine_share_of_adaptive"] = median(ms) / median(adaptive);
 }
 
+void refine_in_pipeline_order(benchmark::State& state) {
+  const auto& set = scans();
+  pnlidar::refine::ClusterRefiner refiner;
+  print_digest("pipeline_order", refiner);
+  const cl::AdaptiveConfig config = adaptive_config();
+  cl::FastAdaptive adaptive;
+  cl::Clusters clusters, out;
+  std::vector<double> refine_ms, adaptive_ms;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const Scan& s = set[k++ % set.size()];
+    const double t0 = thread_cpu_ms();
+    adaptive.cluster(s.view(), config, clusters);
+    const double t1 = thread_cpu_ms();
+    refiner.refine(s.view(), clusters, out);
+    refine_ms.push_back(thread_cpu_ms() - t1);
+    adaptive_ms.push_back(t1 - t0);
+    benchmark::DoNotOptimize(out.indices.data());
+  }
+  state.counters["refine_median_ms"] = median(refine_ms);
+  state.counters["adaptive_median_ms"] = median(adaptive_ms);
+  state.counters["refine_share_of_adaptive"] = median(refine_ms) / median(adaptive_ms);
+}
+
 pnlidar::refine::RefineConfig with(void (*change)(pnlidar::refine::RefineConfig&)) {
   pnlidar::refine::RefineConfig c;
   change(c);
   return c;
 }
 
-BENCHMARK_CAPTURE(refine, defaults, pnlidar::refine::RefineConfig{});
-BENCHMARK_CAPTURE(refine, no_residue, with([](auto& c) { c.ground_residue = pnlidar::refine::ResidueMode::kOff; }));
-BENCHMARK_CAPTURE(refine, no_split, with([](auto& c) { c.split = false; }));
-BENCHMARK_CAPTURE(refine, no_join, with([](auto& c) { c.join = false; }));
+BENCHMARK_CAPTURE(refine, defaults, "defaults", pnlidar::refine::RefineConfig{});
+BENCHMARK(refine_in_pipeline_order)->Name("refine/pipeline_order");
+BENCHMARK_CAPTURE(refine, no_residue, "no_residue", with([](auto& c) { c.ground_residue = pnlidar::refine::ResidueMode::kOff; }));
+BENCHMARK_CAPTURE(refine, no_split, "no_split", with([](auto& c) { c.split = false; }));
+BENCHMARK_CAPTURE(refine, no_join, "no_join", with([](auto& c) { c.join = false; }));
 
 }  // namespace
 

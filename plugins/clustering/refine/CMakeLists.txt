@@ -15,7 +15,7 @@ pnlidar_add_plugin(clustering_refine
   INCLUDES "${CMAKE_CURRENT_SOURCE_DIR}/../common/adapter")
 
 if(PNLIDAR_BUILD_TESTS)
-  add_executable(refine_core_test tests/cluster_refiner_test.cpp tests/refine_scenes.cpp)
+  add_executable(refine_core_test tests/cluster_refiner_test.cpp tests/bev_grid_test.cpp tests/refine_scenes.cpp)
   target_link_libraries(refine_core_test PRIVATE pnlidar_refine_core GTest::gtest_main)
   gtest_discover_tests(refine_core_test DISCOVERY_TIMEOUT 60)
 

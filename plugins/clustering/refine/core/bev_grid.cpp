@@ -37,9 +37,11 @@ void BevGrid::build(const clustering::CloudView& cloud, std::span<const std::uin
   x0_ = box.lo[0], y0_ = box.lo[1], min_z_ = box.lo[2];
   const float inverse = 1.0f / cell_;
   clear_dense();
-  column_.clear(), row_.clear(), zmax_.clear(), count_.clear();
-  grow(cell_of_, members.size());
+  cells_ = 0;
   if (members.empty()) return;
+  // At most one cell per member: sized once, so that binning appends with no test.
+  grow(cell_of_, members.size());
+  grow(column_, members.size()), grow(row_, members.size()), grow(zmax_, members.size()), grow(count_, members.size());
   const double framed_cells = (double((box.hi[0] - x0_) * inverse) + 3) * (double((box.hi[1] - y0_) * inverse) + 3);
   dense_mode_ = framed_cells <= double(kMaxDenseCells);
   if (dense_mode_) {
@@ -56,18 +58,20 @@ void BevGrid::build(const clustering::CloudView& cloud, std::span<const std::uin
     table_ids_.resize(capacity);
     bin_hashed(cloud, members, inverse);
   }
-  if (ids_.size() < column_.size()) {
+  if (ids_.size() < cells_) {
     const std::size_t old = ids_.size();
-    ids_.resize(column_.size());
+    ids_.resize(cells_);
     for (std::size_t c = old; c < ids_.size(); ++c) ids_[c] = std::uint32_t(c);
   }
 }
 
-// One read of the index per point, and a branch only where a point opens a new cell. Locals,
-// not members, in the loop: the stores could otherwise alias them and force a reload per point.
+// One read of the index per point and no branch: whether a point opens a new cell is as
+// good as random in a wide cluster, so a mispredicted jump would cost more than the stores.
+// The next free cell is written for every point and kept only when the point opened it;
+// `cells` never passes the point count, so that slot always exists. Locals, not members, in
+// the loop: the stores could otherwise alias them and force a reload per point.
 void BevGrid::bin_dense(const clustering::CloudView& cloud, std::span<const std::uint32_t> members, float inverse) {
   const std::size_t n = members.size();
-  column_.reserve(n), row_.reserve(n), zmax_.reserve(n), count_.reserve(n);
   const float* data = cloud.data;
   const std::size_t stride = cloud.stride;
   const float ox = x0_, oy = y0_;
@@ -75,18 +79,27 @@ void BevGrid::bin_dense(const clustering::CloudView& cloud, std::span<const std:
   std::int32_t* index = dense_.data() + dense_position(0, 0);
   const std::size_t width = std::size_t(stride_);
   std::uint32_t* cell_of = cell_of_.data();
+  int* columns = column_.data();
+  int* rows = row_.data();
+  float* zmax = zmax_.data();
+  std::uint32_t* count = count_.data();
+  std::int32_t cells = 0;
   for (std::size_t k = 0; k < n; ++k) {
     const float* p = data + std::size_t(members[k]) * stride;
+    const float z = p[2];
     const int col = int((p[0] - ox) * inverse), row = int((p[1] - oy) * inverse);
-    std::int32_t& id = index[std::size_t(row) * width + std::size_t(col)];
-    if (id == kNone) {
-      id = std::int32_t(column_.size());
-      column_.push_back(col), row_.push_back(row), zmax_.push_back(p[2]), count_.push_back(0);
-    }
+    std::int32_t& slot = index[std::size_t(row) * width + std::size_t(col)];
+    const std::int32_t seen = slot;
+    const bool fresh = seen == kNone;
+    const std::int32_t id = fresh ? cells : seen;
+    slot = id;
+    columns[cells] = col, rows[cells] = row, zmax[cells] = z, count[cells] = 0;
+    cells += fresh;
     cell_of[k] = std::uint32_t(id);
-    ++count_.data()[id];  // reserved above: the data pointers do not move
-    zmax_.data()[id] = std::max(zmax_.data()[id], p[2]);
+    ++count[id];
+    zmax[id] = std::max(zmax[id], z);
   }
+  cells_ = std::size_t(cells);
 }
 
 void BevGrid::bin_hashed(const clustering::CloudView& cloud, std::span<const std::uint32_t> members, float inverse) {
@@ -110,7 +123,7 @@ void BevGrid::bin_hashed(const clustering::CloudView& cloud, std::span<const std
 // reset, which costs its cells, not its box.
 void BevGrid::clear_dense() {
   if (dense_mode_)
-    for (std::size_t c = 0; c < column_.size(); ++c) dense_[dense_position(column_[c], row_[c])] = kNone;
+    for (std::size_t c = 0; c < cells_; ++c) dense_[dense_position(column_[c], row_[c])] = kNone;
   dense_mode_ = false;
 }
 
@@ -122,8 +135,8 @@ std::uint32_t BevGrid::find_or_add(int col, int row, float z) {
   if (table_keys_[s] == kEmptyKey) table_keys_[s] = k, table_ids_[s] = kNone;
   std::int32_t& id = table_ids_[s];
   if (id == kNone) {
-    id = std::int32_t(column_.size());
-    column_.push_back(col), row_.push_back(row), zmax_.push_back(z), count_.push_back(0);
+    id = std::int32_t(cells_++);
+    column_[std::size_t(id)] = col, row_[std::size_t(id)] = row, zmax_[std::size_t(id)] = z, count_[std::size_t(id)] = 0;
   }
   return std::uint32_t(id);
 }

@@ -298,8 +298,13 @@ void ClusterRefiner::write_output(clustering::Clusters& out) {
     while (group_[p] != std::int32_t(p)) p = std::uint32_t(group_[p]);
     return p;
   };
-  if (stats_.joins > 0)  // else every part is its own group, in order already
-    std::stable_sort(order_.begin(), order_.end(), [&](std::uint32_t a, std::uint32_t b) { return root(a) < root(b); });
+  if (stats_.joins > 0) {  // else every part is its own group, in order already
+    // By group, parts in order within one: (root << 32 | part) sorts as a stable sort by root.
+    sort_keys_.resize(parts_.size());
+    for (std::size_t p = 0; p < parts_.size(); ++p) sort_keys_[p] = (std::uint64_t(root(std::uint32_t(p))) << 32) | p;
+    std::sort(sort_keys_.begin(), sort_keys_.end());
+    for (std::size_t p = 0; p < parts_.size(); ++p) order_[p] = std::uint32_t(sort_keys_[p]);
+  }
   // Each group's points, ascending: a single part whose points are in order already is read
   // where it lies; the others are merged and sorted in staged_.
   staged_.clear();
@@ -325,9 +330,12 @@ void ClusterRefiner::write_output(clustering::Clusters& out) {
   }
   // Clusters by their smallest member.
   auto points_of = [&](const Output& o) { return (o.staged ? staged_.indices.data() : part_points_.data()) + o.begin; };
+  // Clusters are disjoint and never empty, so their smallest members differ: one integer key each.
+  sort_keys_.resize(outputs_.size());
+  for (std::size_t c = 0; c < outputs_.size(); ++c) sort_keys_[c] = (std::uint64_t(*points_of(outputs_[c])) << 32) | c;
+  std::sort(sort_keys_.begin(), sort_keys_.end());
   order_.resize(outputs_.size());
-  for (std::size_t c = 0; c < outputs_.size(); ++c) order_[c] = std::uint32_t(c);
-  std::sort(order_.begin(), order_.end(), [&](std::uint32_t a, std::uint32_t b) { return *points_of(outputs_[a]) < *points_of(outputs_[b]); });
+  for (std::size_t c = 0; c < outputs_.size(); ++c) order_[c] = std::uint32_t(sort_keys_[c]);
   out.clear();
   std::size_t total = 0;
   for (const Output& o : outputs_) total += o.end - o.begin;

@@ -65,17 +65,21 @@ void ClusterRefiner::collect_join_pairs(const IsCandidate& candidate) {
     float gap = 0;
     if (joinable(parts_[a], parts_[b], gap)) pairs_.push_back({gap, std::min(a, b), std::max(a, b)});
   };
-  // The neighbours after a bucket in key order: (0, +1), (+1, -1), (+1, 0), (+1, +1).
-  constexpr std::int64_t kForward[4] = {1, (1 << 16) - 1, 1 << 16, (1 << 16) + 1};
-  for (std::size_t i = 0; i < join_keys_.size(); ++i) {
+  // The neighbours after a bucket in key order: (0, +1), (+1, -1), (+1, 0), (+1, +1). The
+  // buckets rise with i, so each neighbour's run is found by a cursor that only moves forward:
+  // one pass over the keys per neighbour, not a search per candidate.
+  constexpr std::uint64_t kForward[4] = {1, (1 << 16) - 1, 1 << 16, (1 << 16) + 1};
+  const std::size_t n = join_keys_.size();
+  std::size_t cursor[4] = {0, 0, 0, 0};
+  for (std::size_t i = 0; i < n; ++i) {
     const std::uint64_t bucket = join_keys_[i] >> 32;
     const std::uint32_t a = std::uint32_t(join_keys_[i]);
-    for (std::size_t j = i + 1; j < join_keys_.size() && (join_keys_[j] >> 32) == bucket; ++j)
-      test(a, std::uint32_t(join_keys_[j]));
-    for (const std::int64_t step : kForward) {
-      const std::uint64_t next = bucket + std::uint64_t(step);
-      auto it = std::lower_bound(join_keys_.begin(), join_keys_.end(), next << 32);
-      for (; it != join_keys_.end() && (*it >> 32) == next; ++it) test(a, std::uint32_t(*it));
+    for (std::size_t j = i + 1; j < n && (join_keys_[j] >> 32) == bucket; ++j) test(a, std::uint32_t(join_keys_[j]));
+    for (int s = 0; s < 4; ++s) {
+      const std::uint64_t next = bucket + kForward[s];
+      std::size_t& c = cursor[s];
+      while (c < n && (join_keys_[c] >> 32) < next) ++c;
+      for (std::size_t j = c; j < n && (join_keys_[j] >> 32) == next; ++j) test(a, std::uint32_t(join_keys_[j]));
     }
   }
 }

@@ -52,7 +52,7 @@ class BevGrid {
   void build(const clustering::CloudView& cloud, std::span<const std::uint32_t> members, float cell, const Box& box);
 
   float cell() const { return cell_; }
-  std::size_t cells() const { return column_.size(); }
+  std::size_t cells() const { return cells_; }
   int column(std::size_t c) const { return column_[c]; }
   int row(std::size_t c) const { return row_[c]; }
   // The occupied cell at (column(c) + dc, row(c) + dr), or kNone.
@@ -107,9 +107,11 @@ class BevGrid {
   std::vector<std::int32_t> dense_;        // per framed box cell: its id, or kNone
   std::vector<std::uint64_t> table_keys_;  // hash table: cell key, or kEmptyKey
   std::vector<std::int32_t> table_ids_;
-  std::vector<int> column_, row_;          // per cell
-  std::vector<float> zmax_;                // per cell
-  std::vector<std::uint32_t> count_;       // per cell
+  // Per cell, the first cells_ of each (buffers that only grow).
+  std::size_t cells_ = 0;
+  std::vector<int> column_, row_;
+  std::vector<float> zmax_;
+  std::vector<std::uint32_t> count_;
   std::vector<std::uint32_t> cell_of_;     // per member position
   std::vector<std::uint32_t> ids_;         // 0, 1, 2, ...
   mutable std::vector<std::uint32_t> adjacent_, adjacent_begin_;  // adjacency lists, one after another

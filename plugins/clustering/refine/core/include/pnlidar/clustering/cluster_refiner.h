@@ -129,6 +129,7 @@ class ClusterRefiner {
   std::vector<std::int32_t> group_;         // join: union-find over parts
   std::vector<Part> group_box_;             // join: the box of each group, at its root
   std::vector<std::uint32_t> order_;
+  std::vector<std::uint64_t> sort_keys_;     // write_output: (key << 32) | position
   clustering::Clusters staged_;             // output groups that had to be merged or sorted
   struct Output {
     std::size_t begin, end;  // in staged_.indices, or else in part_points_
