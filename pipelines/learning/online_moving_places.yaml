@@ -16,6 +16,7 @@ set:
   - source.scenario=../scenarios/atrium_moving.yaml
   - "source.segments=[[0, 6000, 1], [6050, 50, 23]]"
   - "seed_labels.sequence_range=[0, 5999]"
+  - "learner.sequence_range=[0, 5999]"
   - "learning.test_sequence_range=[6050, -1]"
   - learner.max_rounds=8
   - ground.inputs.cloud=localize.cloud

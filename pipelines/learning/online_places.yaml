@@ -62,7 +62,7 @@ stages:
     type: learning.batch
     inputs: {initial: seed_labels.samples, positive: p_expert.samples, negative: n_expert.samples}
     params: {initial_positives: 5, initial_negatives: 5, round_positives: 100, round_negatives: 100,
-             max_rounds: 11, validation: true}
+             max_rounds: 11, validation: true, sequence_range: [0, 6999]}   # never a sample of the held-out scans
   - name: learning
     type: eval.learning
     inputs: {detections: classify.detections, truth: source.truth, p_samples: p_expert.samples,

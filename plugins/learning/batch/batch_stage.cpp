@@ -93,9 +93,22 @@ class BatchLearner : public Stage {
     c.param<std::int64_t>("validation_every", 4)
         .at_least(2)
         .doc("with validation: the tracks whose id is divisible by this are held out of training");
+    c.param("sequence_range", std::vector<std::int64_t>{0, -1})
+        .length(2, 2)
+        .at_least(-1)
+        .doc("[first, last] frames (SampleOrigin::sequence, inclusive; last -1: no end) whose samples are learned "
+             "from or judge models; the others are counted as outside_range and dropped. Set it to the training "
+             "scans, so that a run whose rounds outlast them never trains on its held-out scans");
     c.path("samples").doc(
         "LIBSVM file of initial labelled samples (with its <file>.json sidecar), read at open and "
         "counted toward round 0");
+  }
+
+  static void validate(const Params& p, std::vector<ParamIssue>& issues) {
+    const auto range = p.get<std::vector<std::int64_t>>("sequence_range");
+    if (range.size() == 2 && range[0] < 0) issues.push_back({"sequence_range", "the first sequence must be >= 0"});
+    if (range.size() == 2 && range[1] >= 0 && range[1] < range[0])
+      issues.push_back({"sequence_range", "the last sequence must be -1 (no end) or >= the first"});
   }
 
   void open(StageContext& ctx, const Params& p) override {
@@ -112,6 +125,9 @@ class BatchLearner : public Stage {
     split_ = {p.get<bool>("validation"), p.get<double>("validation_positive_evidence"),
               p.get<double>("validation_negative_evidence"), p.get<std::int64_t>("validation_every")};
     await_model_ = p.get<bool>("await_model");
+    const auto range = p.get<std::vector<std::int64_t>>("sequence_range");
+    first_sequence_ = std::uint64_t(range[0]);
+    last_sequence_in_range_ = range[1] < 0 ? std::nullopt : std::optional<std::uint64_t>(std::uint64_t(range[1]));
     RecordedRun earlier;
     if (!ctx.output_dir().empty()) {
       const auto dir = ctx.output_dir() / "samples";
@@ -208,6 +224,7 @@ class BatchLearner : public Stage {
              {{"positives", schedule_.arrived_positives() - std::min(used, schedule_.arrived_positives())},
               {"negatives", schedule_.arrived_negatives() - std::min(used, schedule_.arrived_negatives())}}},
             {"ignored", ignored_},
+            {"outside_range", outside_range_},
             {"validation",
              {{"active", split_.active()},
               {"held_out_positives", held_out_.positives()},
@@ -263,8 +280,16 @@ class BatchLearner : public Stage {
       if (!std::isfinite(origin.evidence) || origin.evidence < 0)
         throw std::runtime_error(fmt::format("{}: row {} has evidence {}; must be a finite number of seconds >= 0",
                                              from, k, origin.evidence));
+      if (!in_range(origin.sequence)) {
+        ++outside_range_;
+        continue;
+      }
       if (add(batch.row(k), batch.labels[k], std::move(origin), arrival)) schedule_.arrived(batch.labels[k]);
     }
+  }
+
+  bool in_range(std::uint64_t sequence) const {
+    return sequence >= first_sequence_ && (!last_sequence_in_range_ || sequence <= *last_sequence_in_range_);
   }
 
   // Into the training pool (true) or held out to judge models by (false, or dropped).
@@ -455,7 +480,9 @@ class BatchLearner : public Stage {
   std::size_t base_held_out_ = 0, held_out_recorded_ = 0;
   std::uint64_t dropped_ = 0;           // held out, but with too little evidence to judge by
   std::array<PortTotals, 4> totals_{};  // initial, positive, negative, file
-  std::uint64_t ignored_ = 0, last_sequence_ = 0, skipped_replayed_ = 0;
+  std::uint64_t ignored_ = 0, last_sequence_ = 0, skipped_replayed_ = 0, outside_range_ = 0;
+  std::uint64_t first_sequence_ = 0;                     // sequence_range
+  std::optional<std::uint64_t> last_sequence_in_range_;  // none: no end
   std::vector<GivenRound> rounds_;
   // Resumed: the last frame the earlier run learned from (batches up to it are replays).
   std::optional<std::uint64_t> replayed_until_;

@@ -110,6 +110,38 @@ TEST(BatchLearner, StopsCollectingAfterMaxRounds) {
   EXPECT_EQ(m["totals"]["positive"]["positives"], 2);
 }
 
+// Samples cut from frames outside sequence_range (the held-out scans of an evaluation) never
+// reach a round, however long the rounds take to fill; the check is on the cluster's own frame,
+// so a P-expert's late batch of earlier frames still counts.
+TEST(BatchLearner, LearnsOnlyFromFramesInsideItsSequenceRange) {
+  Learner l("initial_positives: 1, initial_negatives: 1, round_positives: 2, round_negatives: 2, "
+            "sequence_range: [0, 99]");
+  EXPECT_FALSE(l.tick({{"positive", batch(5, {1, -1})}}));
+  ASSERT_TRUE(l.tick());  // round 0
+  auto late = batch(120, {1, 1, -1, -1});
+  late->origins[0].sequence = 90, late->origins[2].sequence = 95;  // cut from frames 90 and 95, given at 120
+  EXPECT_FALSE(l.tick({{"positive", late}}));
+  EXPECT_FALSE(l.tick({{"negative", batch(130, {1, -1, -1})}}));  // held-out frames: none of these counts
+  EXPECT_FALSE(l.tick());  // 1 + 1 in the range wait: not yet round 1's 2 + 2
+  EXPECT_FALSE(l.tick({{"positive", batch(50, {1, -1})}}));
+  auto round1 = l.tick();
+  ASSERT_TRUE(round1);
+  for (const SampleOrigin& o : round1->origins) EXPECT_LE(o.sequence, 99u);
+  EXPECT_EQ(round1->positives(), 3u);  // frames 5, 90 and 50
+  EXPECT_EQ(round1->negatives(), 3u);  // frames 5, 95 and 50
+  auto m = l.metrics();
+  EXPECT_EQ(m["outside_range"], 5);
+  EXPECT_EQ(m["totals"]["positive"]["positives"], 4);  // what arrived, in or out of the range
+  EXPECT_EQ(m["rounds"].size(), 2u);
+}
+
+TEST(BatchLearner, RefusesASequenceRangeThatEndsBeforeItBegins) {
+  const auto d = testing::StageHarness::validate("type: learning.batch\nparams: {sequence_range: [100, 50]}");
+  EXPECT_NE(d.str().find("params.sequence_range"), std::string::npos) << d.str();
+  EXPECT_NE(d.str().find("the last sequence must be -1 (no end) or >= the first"), std::string::npos) << d.str();
+  EXPECT_TRUE(testing::StageHarness::validate("type: learning.batch\nparams: {sequence_range: [0, -1]}").empty());
+}
+
 TEST(BatchLearner, RecordsEverySampleAndEveryRoundInItsOutputFolder) {
   testing::ScratchDir dir;
   Learner l("initial_positives: 2, initial_negatives: 2", dir.path());
