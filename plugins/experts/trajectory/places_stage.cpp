@@ -1,5 +1,6 @@
 #include "places_stage.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -28,6 +29,11 @@ void StillPlacesStage::declare(Contract& c) {
       .category(Category::Expert);
   c.input<Detections>("detections", "the classifier's verdicts on the frame's clusters, with their boxes and "
                                     "features; the header's sensor pose places them in the world");
+  c.input<ClusterList>("places", "optional: the clusters whose footprints make the places, when they should come "
+                                 "from another segmentation than the detections' (one that a moving sensor's view "
+                                 "cuts the same way every time); a detection is on the place of the cluster that "
+                                 "holds most of its points, and the two lists must index the same cloud")
+      .optional_port();
   c.output<SampleBatch>("samples", "negatives (-1, expert \"places\"; the sample's track is its place); only "
                                    "non-empty batches");
   c.param<double>("min_still_time", d.min_still_time)
@@ -102,10 +108,14 @@ void StillPlacesStage::process(FrameContext& f) {
     throw std::runtime_error(fmt::format("frame {}: the stamp is not finite", seq));
   features_.check(*d.features);
   ++frames_;
-  footprints_.resize(n);
   const FloorTransform to_world = floor_transform_of(d.header);
-  for (std::size_t k = 0; k < n; ++k) footprints_[k] = world_footprint(d.clusters->boxes[k], to_world);
-  places_->observe(d.header.stamp, footprints_, verdicts_);
+  if (const auto places = f.in_ptr<ClusterList>("places")) {
+    judge_by_places(d, *places, to_world);
+  } else {
+    footprints_.resize(n);
+    for (std::size_t k = 0; k < n; ++k) footprints_[k] = world_footprint(d.clusters->boxes[k], to_world);
+    places_->observe(d.header.stamp, footprints_, verdicts_);
+  }
   SampleBatch* batch = nullptr;
   for (std::size_t k = 0; k < n; ++k) {
     if (!gives_sample(d, k, verdicts_[k])) continue;
@@ -114,6 +124,47 @@ void StillPlacesStage::process(FrameContext& f) {
                {seq, std::int32_t(k), verdicts_[k].place, "places", float(verdicts_[k].seen_for)});
     ++samples_;
   }
+}
+
+// The places follow the clusters of `places`; each detection takes the verdict of the place
+// cluster that holds more than half of its points (none: not on a place).
+void StillPlacesStage::judge_by_places(const Detections& d, const ClusterList& places, const FloorTransform& to_world) {
+  const std::uint64_t seq = d.header.sequence;
+  if (places.header.sequence != seq)
+    throw std::runtime_error(fmt::format("frame {}: the places are of frame {}", seq, places.header.sequence));
+  if (places.cloud != d.clusters->cloud)
+    throw std::runtime_error(fmt::format("frame {}: the places and the detections index different clouds", seq));
+  if (places.boxes.size() != places.size())
+    throw std::runtime_error(fmt::format("frame {}: {} place clusters but {} boxes", seq, places.size(), places.boxes.size()));
+  footprints_.resize(places.size());
+  for (std::size_t p = 0; p < places.size(); ++p) footprints_[p] = world_footprint(places.boxes[p], to_world);
+  places_->observe(d.header.stamp, footprints_, place_verdicts_);
+  std::uint32_t end = 0;
+  for (std::uint32_t i : places.indices) end = std::max(end, i + 1);
+  if (owner_.size() < end) owner_.resize(end, -1);  // -1 between frames: only the entries set here are reset
+  for (std::size_t p = 0; p < places.size(); ++p)
+    for (std::uint32_t i : places.points_of(p)) owner_[i] = std::int32_t(p);
+  verdicts_.assign(d.size(), tx::PlaceVerdict{});
+  for (std::size_t k = 0; k < d.size(); ++k) {
+    const std::int32_t p = majority_owner(d.clusters->points_of(k));
+    if (p >= 0) verdicts_[k] = place_verdicts_[std::size_t(p)];
+    else ++unplaced_;
+  }
+  for (std::uint32_t i : places.indices) owner_[i] = -1;
+}
+
+std::int32_t StillPlacesStage::majority_owner(std::span<const std::uint32_t> points) {
+  owner_counts_.clear();
+  for (std::uint32_t i : points) {
+    const std::int32_t p = i < owner_.size() ? owner_[i] : -1;
+    if (p < 0) continue;
+    auto it = std::find_if(owner_counts_.begin(), owner_counts_.end(), [p](const auto& c) { return c.first == p; });
+    if (it == owner_counts_.end()) owner_counts_.push_back({p, 1});
+    else ++it->second;
+  }
+  for (const auto& [p, count] : owner_counts_)
+    if (2 * count > points.size()) return p;
+  return -1;
 }
 
 bool StillPlacesStage::gives_sample(const Detections& d, std::size_t k, const tx::PlaceVerdict& v) {
@@ -154,7 +205,8 @@ nlohmann::json StillPlacesStage::metrics() const {
           {"contradicted", contradicted_},
           {"spaced_out", spaced_out_},
           {"capped", capped_},
-          {"corrections", corrections_}};
+          {"corrections", corrections_},
+          {"unplaced", unplaced_}};
 }
 
 }  // namespace pnlidar::plugins::trajectory

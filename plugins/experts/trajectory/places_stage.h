@@ -7,6 +7,8 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
+#include <utility>
 #include <unordered_map>
 #include <vector>
 
@@ -32,6 +34,8 @@ class StillPlacesStage : public Stage {
   };
   // Whether cluster `k`, on still place `v.place`, becomes a sample now.
   bool gives_sample(const Detections& d, std::size_t k, const tx::PlaceVerdict& v);
+  void judge_by_places(const Detections& d, const ClusterList& places, const FloorTransform& to_world);
+  std::int32_t majority_owner(std::span<const std::uint32_t> points);
 
   std::optional<tx::StillPlaces> places_;
   FeatureSetGuard features_;
@@ -41,10 +45,15 @@ class StillPlacesStage : public Stage {
   std::uint64_t max_place_samples_ = 0;
   std::unordered_map<std::int64_t, PlaceSamples> given_;  // per place that gave samples
   std::uint64_t frames_ = 0, batches_ = 0, samples_ = 0, not_human_ = 0, contradicted_ = 0, spaced_out_ = 0,
-                capped_ = 0, corrections_ = 0;
+                capped_ = 0, corrections_ = 0, unplaced_ = 0;
   // Reused between frames.
   std::vector<tx::Footprint> footprints_;
   std::vector<tx::PlaceVerdict> verdicts_;
+  // With a `places` input: each place cluster's verdict, the place cluster of each point (-1:
+  // none) and the owners counted for one detection.
+  std::vector<tx::PlaceVerdict> place_verdicts_;
+  std::vector<std::int32_t> owner_;
+  std::vector<std::pair<std::int32_t, std::size_t>> owner_counts_;
 };
 
 }  // namespace pnlidar::plugins::trajectory

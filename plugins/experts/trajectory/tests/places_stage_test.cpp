@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <limits>
+#include <set>
+#include <string>
 
 #include "stage_test_support.h"
 
@@ -127,6 +129,94 @@ TEST(StillPlacesStage, NonFiniteBoxesGiveNothingAndABadFrameIsNamed) {
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("frame 7"), std::string::npos) << e.what();
   }
+}
+
+// A still object that the detections' segmentation cuts in three at every scan, with both
+// borders of the middle piece moving (as a refinement's cuts move with a driving sensor's view),
+// and a second segmentation that keeps it whole. Points 0-9 are the object, 10-11 a stray return.
+// Only the middle piece is classified human.
+struct CutObject {
+  std::shared_ptr<const PointCloud> cloud = std::make_shared<PointCloud>();
+  Frame frame(std::uint64_t k) const {
+    Frame f = trajectory_testing::frame(k, 4, {1});
+    auto pieces = std::make_shared<ClusterList>();
+    pieces->header = f.detections->header;
+    pieces->cloud = cloud;
+    const std::uint32_t ia = 2 + std::uint32_t(k % 3), ib = 6 + std::uint32_t((k + 1) % 3);
+    const float a = 5.2f + 0.1f * float(k % 3), b = 5.6f + 0.1f * float((k + 1) % 3);
+    std::vector<std::uint32_t> left, middle, right;
+    for (std::uint32_t i = 0; i < 10; ++i) (i < ia ? left : i < ib ? middle : right).push_back(i);
+    add(*pieces, left, {{5, 5, -0.8f}, {a, 5.4f, 0.9f}});
+    add(*pieces, middle, {{a, 5, -0.8f}, {b, 5.4f, 0.9f}});
+    add(*pieces, right, {{b, 5, -0.8f}, {6, 5.4f, 0.9f}});
+    add(*pieces, {10, 11}, {{-3, -3, -0.8f}, {-2.8f, -2.8f, 0.0f}});  // on no place
+    f.detections->clusters = pieces;
+    return f;
+  }
+  std::shared_ptr<ClusterList> whole(std::uint64_t k) const {
+    auto w = std::make_shared<ClusterList>();
+    w->header.sequence = k, w->header.stamp = double(k) * kDt;
+    w->cloud = cloud;
+    std::vector<std::uint32_t> all(10);
+    for (std::uint32_t i = 0; i < 10; ++i) all[i] = i;
+    add(*w, all, {{5, 5, -0.8f}, {6, 5.4f, 0.9f}});
+    return w;
+  }
+  static void add(ClusterList& list, const std::vector<std::uint32_t>& members, Box3 box) {
+    list.indices.insert(list.indices.end(), members.begin(), members.end());
+    list.offsets.push_back(std::uint32_t(list.indices.size()));
+    list.boxes.push_back(box);
+    list.centroids.push_back({0, 0, 0});
+  }
+};
+
+std::size_t rows_cut_object(bool with_places, std::set<std::int32_t>* clusters = nullptr,
+                            nlohmann::json* metrics = nullptr) {
+  testing::StageHarness h(stage("experts.still_places", "min_still_time: 2, min_sample_interval: 0"));
+  const CutObject object;
+  std::size_t rows = 0;
+  for (std::uint64_t k = 0; k < 40; ++k) {
+    if (with_places) h.push("places", object.whole(k));
+    h.push("detections", object.frame(k).detections);
+    h.run();
+    if (auto b = h.output<SampleBatch>("samples")) {
+      rows += b->rows();
+      if (clusters)
+        for (const auto& o : b->origins) clusters->insert(o.cluster);
+    }
+  }
+  if (metrics) *metrics = h.metrics()["expert"];
+  return rows;
+}
+
+TEST(StillPlacesStage, PlacesFromAnotherSegmentationKeepAnObjectCutAnewAtEveryScan) {
+  EXPECT_EQ(rows_cut_object(false), 0u) << "the middle piece's footprint moves: never a still place";
+  std::set<std::int32_t> clusters;
+  nlohmann::json m;
+  // From 2.0 s to 3.9 s: the middle piece, on the whole object's still place, at each of the 20 scans.
+  EXPECT_EQ(rows_cut_object(true, &clusters, &m), 20u);
+  EXPECT_EQ(clusters, (std::set<std::int32_t>{1}));
+  EXPECT_EQ(m["unplaced"], 40) << "the stray return, at every scan";
+  EXPECT_EQ(m["places_giving_samples"], 1);
+}
+
+TEST(StillPlacesStage, PlacesOfAnotherFrameOrCloudAreNamedErrors) {
+  const CutObject object;
+  auto expect_error = [&](std::shared_ptr<ClusterList> places, const std::string& message) {
+    testing::StageHarness h(stage("experts.still_places"));
+    h.push("places", places);
+    h.push("detections", object.frame(7).detections);
+    try {
+      h.run();
+      ADD_FAILURE() << "no error for: " << message;
+    } catch (const std::exception& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  };
+  expect_error(object.whole(6), "frame 7: the places are of frame 6");
+  auto elsewhere = object.whole(7);
+  elsewhere->cloud = std::make_shared<PointCloud>();
+  expect_error(elsewhere, "frame 7: the places and the detections index different clouds");
 }
 
 TEST(StillPlacesStage, RefusesRulesOutsideTheirRangeByParameter) {
