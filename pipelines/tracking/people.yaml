@@ -11,7 +11,9 @@ description: >
   `people`, scored by `people`): the summed log-odds of P(human) must reach person_confirm
   after person_min_votes votes, and a person is given up only below person_release. People in
   a crowd vanish for seconds (hidden, merged, a few points at 17 m): a track coasts for up to
-  4 s (40 scans, 2 m² of position variance), and a person lost for 5 scans or more passes its
+  4 s (40 scans, 2 m² of position variance), but takes an observation only within 0.5 m of
+  where it should be (plus 0.3 m for each second unseen), so that a coasting track does not
+  jump to a neighbour; and a person lost for 5 scans or more passes its
   identity to a new person found within 3 m (plus 0.2 m a second) of where it would be, up to
   30 s later. The 121 s gap after the training scans ends every track they started, and the
   scores count only the test scans.
@@ -60,6 +62,8 @@ stages:
       observe: human
       max_misses: 40
       max_position_variance: 2.0
+      reach: 0.5                 # m from the predicted position ...
+      reach_growth: 0.3          # ... plus this per second unseen
       person_relink_seconds: 30
       person_relink_distance: 3.0
       person_relink_spread: 0.2

@@ -55,6 +55,8 @@ trk::TrackerConfig config_from(const Params& p) {
   c.birth_max_gap = p.get<int>("birth_max_gap");
   c.max_misses = p.get<int>("max_misses");
   c.max_position_variance = p.get<double>("max_position_variance");
+  c.reach = p.get<double>("reach");
+  c.reach_growth = p.get<double>("reach_growth");
   c.history_length = std::size_t(p.get<std::int64_t>("history_length"));
   return c;
 }
@@ -136,6 +138,11 @@ class UkfTrackerStage : public Stage {
         .doc("most frames between successive observations of a candidate (3 = the authors' seq_time 0.3 s at 10 Hz)");
     c.param<std::int64_t>("max_misses", 20).range(0, 1000000).unit("frames")
         .doc("a track is deleted after this many consecutive frames without an observation; 0: never by misses");
+    c.param<double>("reach", 0.0).at_least(0).unit("m")
+        .doc("a track only takes an observation within this distance of its predicted position (plus reach_growth "
+             "for each second it has been unseen), whatever its covariance; 0: the chi-square gate alone (the paper)");
+    c.param<double>("reach_growth", 0.0).at_least(0).unit("m/s")
+        .doc("reach grows by this for each second since the track was last observed");
     c.param<double>("max_position_variance", 1.0).above(0).unit("m^2")
         .doc("a track is deleted when var_x + var_y exceeds this (the authors' std_limit^2)");
     c.param<std::int64_t>("history_length", 600).range(1, 10000000).unit("frames")

@@ -38,6 +38,8 @@ std::vector<TrackerConfig::Problem> TrackerConfig::problems() const {
   if (birth_hits < 1) out.push_back({"birth_hits", "must be at least 1"});
   if (birth_max_gap < 1) out.push_back({"birth_max_gap", "must be at least 1 frame"});
   if (max_misses < 0) out.push_back({"max_misses", "must not be negative"});
+  if (!(reach >= 0)) out.push_back({"reach", "must be >= 0 (0: the chi-square gate alone)"});
+  if (!(reach_growth >= 0)) out.push_back({"reach_growth", "must be >= 0"});
   if (history_length < 1) out.push_back({"history_length", "must be at least 1"});
   if (!(process.sigma_x >= 0 && process.sigma_y >= 0)) out.push_back({"process_noise", "must be >= 0"});
   if (!(observation.R(0, 0) > 0 && observation.R(1, 1) > 0 && observation.R.determinant() > 0))
@@ -137,6 +139,7 @@ bool MultiTargetTracker::accept_frame(const FrameInput& in, double& dt) {
 void MultiTargetTracker::gather_observations(const FrameInput& in) {
   valid_.clear();
   z_.clear();
+  world_.clear();
   for (std::size_t j = 0; j < in.observations.size(); ++j) {
     const Observation& o = in.observations[j];
     if (!std::isfinite(o.x) || !std::isfinite(o.y)) {
@@ -144,6 +147,7 @@ void MultiTargetTracker::gather_observations(const FrameInput& in) {
       continue;
     }
     valid_.push_back(int(j));
+    world_.emplace_back(o.x, o.y);
     z_.push_back(config_.observation.measure(o.x, o.y, in.pose));
   }
   counters_.rejected_observations += result_.rejected_observations;
@@ -170,12 +174,24 @@ void MultiTargetTracker::gate_and_associate() {
   for (std::size_t i = 0; i < rows; ++i) {
     const MeasurementPrediction& m = predicted_[i];
     if (!m.valid) continue;
+    const double reach2 = squared_reach_of(tracks_[i]);
+    const Eigen::Vector2d at(tracks_[i].x(0), tracks_[i].x(2));
     for (std::size_t j = 0; j < cols; ++j) {
+      if ((world_[j] - at).squaredNorm() > reach2) continue;
       const double d2 = m.distance2(config_.observation.residual(z_[j], m.z));
       if (d2 <= gate_) cost_[i * cols + j] = config_.correlation_log ? d2 + m.log_det_S : d2;
     }
   }
   associate(config_.association, solver_, cost_, rows, cols, assignment_);
+}
+
+// How far from its predicted position a track may find its next observation. The chi-square
+// gate alone grows with the covariance of a track that coasts, until it holds the neighbours
+// of a crowd; a person's centroid moves by a bounded amount however long it was unseen.
+double MultiTargetTracker::squared_reach_of(const Track& t) const {
+  if (!(config_.reach > 0)) return std::numeric_limits<double>::infinity();
+  const double reach = config_.reach + config_.reach_growth * std::max(0.0, last_stamp_ - t.last_observed);
+  return reach * reach;
 }
 
 // Update the chosen pairs; everything else coasts on its prediction.
@@ -192,6 +208,7 @@ void MultiTargetTracker::update_tracks(const FrameInput& in) {
         ++counters_.covariance_repairs;
       ++t.hits;
       t.misses = 0;
+      t.last_observed = in.stamp;
       cluster = in.observations[std::size_t(valid_[std::size_t(j)])].cluster;
       ++counters_.matched;
     } else {
@@ -234,6 +251,7 @@ void MultiTargetTracker::give_births(const FrameInput& in) {
     t.x = b.x;
     t.P = initial_covariance_;
     t.hits = b.hits;
+    t.last_observed = in.stamp;
     t.history = HistoryRing(config_.history_length);
     t.history.push(sample_of(t.x, t.P, in.sequence, in.stamp, b.cluster));
     tracks_.push_back(std::move(t));

@@ -167,6 +167,55 @@ TEST(Association, HungarianKeepsIdentitiesWhereGreedySwapsThem) {
   EXPECT_EQ(g.cluster_b, 0);
 }
 
+// A track that coasted `unseen` frames, then one observation `offset` metres along x from
+// its (static) prediction: whether that observation updated it.
+bool takes_after_coasting(double reach, double growth, int unseen, double offset) {
+  TrackerConfig c = cartesian_config();
+  c.max_misses = 0;
+  c.max_position_variance = 100;
+  c.reach = reach;
+  c.reach_growth = growth;
+  Feeder f = established(c);
+  for (int k = 0; k < unseen; ++k) f.frame({});
+  f.frame({{5 + offset, 1}});
+  return f.tracker.tracks().at(0).history.back().cluster == 0;
+}
+
+TEST(Gating, ReachBoundsWhatACoastingTrackMayTake) {
+  // After 2 s unseen the covariance gate spans metres (S_xx grows with dt^3): 1.5 m is inside.
+  EXPECT_TRUE(takes_after_coasting(0, 0, 20, 1.5)) << "the chi-square gate alone";
+  EXPECT_FALSE(takes_after_coasting(0.5, 0, 20, 1.5)) << "beyond a reach of 0.5 m";
+  EXPECT_TRUE(takes_after_coasting(0.5, 0, 20, 0.45));
+  // The reach grows by reach_growth for every second since the last observation: the last
+  // frame comes 2.1 s after it, so 0.5 + 0.5 * 2.1 = 1.55 m.
+  EXPECT_TRUE(takes_after_coasting(0.5, 0.5, 20, 1.5));
+  EXPECT_FALSE(takes_after_coasting(0.5, 0.5, 20, 1.6));
+  EXPECT_FALSE(takes_after_coasting(0.5, 0.5, 2, 1.5)) << "0.5 + 0.5 * 0.3 = 0.65 m after 2 frames unseen";
+}
+
+TEST(Gating, AnObservationBeyondReachGoesToBirthAndTheNeighbourKeepsItsTrack) {
+  // A neighbour 0.8 m away appears while the track coasts: with the gate alone the coasting
+  // track takes it; with a 0.5 m reach it stays unobserved and the neighbour is a candidate.
+  for (double reach : {0.0, 0.5}) {
+    TrackerConfig c = cartesian_config();
+    c.max_misses = 0;
+    c.max_position_variance = 100;
+    c.reach = reach;
+    Feeder f = established(c);
+    for (int k = 0; k < 10; ++k) f.frame({});
+    f.frame({{5.8, 1}});
+    const Track& t = f.tracker.tracks().at(0);
+    if (reach == 0) {
+      EXPECT_EQ(t.history.back().cluster, 0);
+      EXPECT_EQ(t.misses, 0u);
+    } else {
+      EXPECT_EQ(t.history.back().cluster, -1);
+      EXPECT_EQ(t.misses, 11u);
+      EXPECT_EQ(f.tracker.candidates(), 1u);
+    }
+  }
+}
+
 TEST(Deletion, AfterMaxMissesConsecutiveFramesUnseen) {
   TrackerConfig c = cartesian_config();
   c.max_misses = 5;
@@ -252,10 +301,14 @@ TEST(Tracker, ConfigurationProblemsAreNamed) {
   TrackerConfig c;
   c.filter = FilterKind::Kalman;  // with the default polar model
   c.max_position_variance = 0.4;  // below the polar P0's 0.5 m^2
+  c.reach = -1;
+  c.reach_growth = std::nan("");
   const auto problems = c.problems();
-  ASSERT_EQ(problems.size(), 2u);
+  ASSERT_EQ(problems.size(), 4u);
   EXPECT_EQ(problems[0].field, "filter");
-  EXPECT_EQ(problems[1].field, "max_position_variance");
+  EXPECT_EQ(problems[1].field, "reach");
+  EXPECT_EQ(problems[2].field, "reach_growth");
+  EXPECT_EQ(problems[3].field, "max_position_variance");
   EXPECT_THROW(MultiTargetTracker{c}, std::invalid_argument);
   EXPECT_TRUE(TrackerConfig{}.problems().empty());
 }

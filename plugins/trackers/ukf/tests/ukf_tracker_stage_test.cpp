@@ -114,6 +114,26 @@ TEST(UkfTrackerStage, SmallClustersAreNotObserved) {
   EXPECT_EQ(out->tracks.size(), 2u);
 }
 
+// A track at (5, 0) coasts 10 scans, then a cluster appears 0.8 m beside where it should be.
+std::int32_t cluster_taken_after_coasting(const std::string& params) {
+  StageHarness h("{type: trackers.ukf, params: {birth_hits: 1, max_misses: 0, max_position_variance: 50, " + params + "}}");
+  double stamp = 0;
+  std::uint64_t seq = 0;
+  for (int k = 0; k < 10; ++k) run_frame(h, clusters(++seq, stamp += 0.1, {}, true, {{5, 0, 0}}));
+  for (int k = 0; k < 10; ++k) run_frame(h, clusters(++seq, stamp += 0.1, {}, true, {}));
+  auto out = run_frame(h, clusters(++seq, stamp += 0.1, {}, true, {{5, 0.8f, 0}}));
+  for (const TrackState& t : out->tracks)
+    if (t.id == 1) return t.now.cluster;
+  return -2;
+}
+
+TEST(UkfTrackerStage, ReachKeepsACoastingTrackOffANeighbour) {
+  EXPECT_EQ(cluster_taken_after_coasting("reach: 0"), 0) << "the chi-square gate alone takes it";
+  EXPECT_EQ(cluster_taken_after_coasting("reach: 0.5"), -1) << "0.8 m is beyond a 0.5 m reach";
+  EXPECT_EQ(cluster_taken_after_coasting("reach: 0.5, reach_growth: 0.3"), 0) << "0.5 + 0.3 * 1.1 s = 0.83 m";
+  EXPECT_FALSE(StageHarness::validate("{type: trackers.ukf, params: {reach: -0.5}}").empty());
+}
+
 TEST(UkfTrackerStage, EndedTracksCarryTheirHistoryAndMetricsCount) {
   StageHarness h("{type: trackers.ukf, params: {filter: kalman, observation: cartesian, max_misses: 2}}");
   std::shared_ptr<const TrackList> out;

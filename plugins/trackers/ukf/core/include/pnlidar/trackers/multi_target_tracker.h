@@ -2,7 +2,8 @@
 
 // Multi-target tracker on the floor plane (paper Sec. 4.2): a constant-velocity UKF (or
 // linear Kalman filter) per person, global nearest neighbour association with chi-square
-// gating, birth from consistent unmatched observations, deletion by position variance or
+// gating (and, optionally, a reach in metres from the prediction), birth from consistent
+// unmatched observations, deletion by position variance or
 // by consecutive misses.
 //
 // One step() per scan, in this order: check the frame, predict every track to its stamp,
@@ -36,6 +37,10 @@ struct TrackerConfig {
   int birth_max_gap = 3;          // frames
   int max_misses = 20;            // consecutive frames without observation; 0: no limit
   double max_position_variance = 1.0;  // var_x + var_y, m^2
+  // A track may only take an observation within reach + reach_growth * (seconds since it was
+  // last observed) of its predicted position, in metres; reach 0: the chi-square gate alone.
+  double reach = 0;
+  double reach_growth = 0;  // m/s
   std::size_t history_length = 600;
   // Zero: the authors' P0 for the observation model (see default_initial_covariance).
   StateCov initial_covariance = StateCov::Zero();
@@ -59,6 +64,7 @@ struct Track {
   std::uint32_t age = 0;     // frames since birth
   std::uint32_t misses = 0;  // consecutive frames without an observation
   std::uint32_t hits = 0;    // observations so far, those of its birth included
+  double last_observed = 0;  // stamp of its last observation (of its birth at first)
   HistoryRing history;
 };
 
@@ -125,6 +131,7 @@ class MultiTargetTracker {
   void gather_observations(const FrameInput& in);
   void predict_tracks(double dt, const SensorPose2& pose);
   void gate_and_associate();
+  double squared_reach_of(const Track& t) const;
   void update_tracks(const FrameInput& in);
   void delete_lost_tracks();
   void give_births(const FrameInput& in);
@@ -148,6 +155,7 @@ class MultiTargetTracker {
   // Per-frame scratch, reused.
   std::vector<int> valid_;             // indices of the finite observations
   std::vector<Measurement> z_;         // their measurements
+  std::vector<Eigen::Vector2d> world_; // their world positions
   std::vector<MeasurementPrediction> predicted_;
   std::vector<double> cost_;
   std::vector<int> assignment_;
