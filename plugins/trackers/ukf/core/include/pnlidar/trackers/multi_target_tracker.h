@@ -3,8 +3,7 @@
 // Multi-target tracker on the floor plane (paper Sec. 4.2): a constant-velocity UKF (or
 // linear Kalman filter) per person, global nearest neighbour association with chi-square
 // gating (and, optionally, a reach in metres from the prediction), birth from consistent
-// unmatched observations, deletion by position variance or
-// by consecutive misses.
+// unmatched observations, deletion by position variance or by consecutive misses.
 //
 // One step() per scan, in this order: check the frame, predict every track to its stamp,
 // predict each track's measurement, cost every gated (track, observation) pair, assign,
