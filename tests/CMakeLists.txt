@@ -41,6 +41,15 @@ target_compile_definitions(cli_train_test PRIVATE
 add_dependencies(cli_train_test pnlidar)
 gtest_discover_tests(cli_train_test DISCOVERY_TIMEOUT 60)
 
+# Real KITTI frames: the refinement turns no correctly segmented person wrong (issue 12).
+add_executable(cli_kitti_refine_test cli/kitti_refine_test.cpp)
+target_include_directories(cli_kitti_refine_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(cli_kitti_refine_test PRIVATE pnlidar::framework nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(cli_kitti_refine_test PRIVATE
+  PNLIDAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PNLIDAR_CLI="$<TARGET_FILE:pnlidar>" PNLIDAR_FIXTURE_DIR="")
+add_dependencies(cli_kitti_refine_test pnlidar)
+gtest_discover_tests(cli_kitti_refine_test DISCOVERY_TIMEOUT 60)
+
 # `run --resume` after a kill -9: samples, rounds and the model carried over.
 add_test(NAME cli.resume
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/resume_test.sh" "$<TARGET_FILE:pnlidar>" "${PROJECT_SOURCE_DIR}"
