@@ -70,6 +70,12 @@ class BatchLearner : public Stage {
         .doc(
             "quota: each later round's set grows by its quota of each class (the paper's 105, 205, ..., 1,005), the "
             "rest waits for later rounds; all: it takes every sample arrived (balanced 1:1)");
+    c.param("round_pick", "oldest")
+        .choices({"oldest", "spread"})
+        .doc(
+            "which new samples a round adds to its set: oldest, the first to arrive (the surplus of a class that "
+            "comes in bursts then waits, and the sets hold its first seconds); spread, evenly spaced over those "
+            "that arrived since the round before (the scarcer class: all of them, then the oldest waiting)");
     c.param<bool>("await_model", true)
         .doc(
             "give round k+1 out only once the classifier uses round k's model (the 'model' resource), so every "
@@ -125,6 +131,7 @@ class BatchLearner : public Stage {
     split_ = {p.get<bool>("validation"), p.get<double>("validation_positive_evidence"),
               p.get<double>("validation_negative_evidence"), p.get<std::int64_t>("validation_every")};
     await_model_ = p.get<bool>("await_model");
+    spread_ = p.get<std::string>("round_pick") == "spread";
     const auto range = p.get<std::vector<std::int64_t>>("sequence_range");
     first_sequence_ = std::uint64_t(range[0]);
     last_sequence_in_range_ = range[1] < 0 ? std::nullopt : std::optional<std::uint64_t>(std::uint64_t(range[1]));
@@ -386,8 +393,14 @@ class BatchLearner : public Stage {
     warned_wait_ = false;
     const auto round = schedule_.next();
     if (!round) return;
+    GivenRound given{round->number, sequence, round->per_class, round->per_class, 0};
+    given.arrived_positives = pool_.positives();
+    given.arrived_negatives = pool_.negatives();
+    rounds_.push_back(given);
     auto set = make_set(round->number, round->per_class, sequence);
-    rounds_.push_back({set->round, sequence, set->positives(), set->negatives(), set->rows()});
+    rounds_.back().positives = set->positives();
+    rounds_.back().negatives = set->negatives();
+    rounds_.back().rows = set->rows();
     log_->info("round {} at frame {}: {} positives and {} negatives ({} and {} collected)", set->round, sequence,
                set->positives(), set->negatives(), schedule_.arrived_positives(), schedule_.arrived_negatives());
     training_set_.publish(std::move(set));
@@ -402,9 +415,13 @@ class BatchLearner : public Stage {
     training_set_.publish(std::move(set));
   }
 
-  // The set of round `number`: `per_class` samples of each class from the pool, in arrival order.
+  // The set of round `number` (the last of rounds_): `per_class` samples of each class from the
+  // pool, in arrival order (round_pick).
   std::shared_ptr<TrainingSet> make_set(std::uint64_t number, std::uint64_t per_class, std::uint64_t sequence) {
-    learning::balanced_rows(pool_.labels, per_class, rows_);
+    if (spread_)
+      learning::spread_rows(pool_.labels, spread_arrivals(), rows_);
+    else
+      learning::balanced_rows(pool_.labels, per_class, rows_);
     auto set = std::make_shared<TrainingSet>();
     set->signature = pool_.signature;
     set->dimension = pool_.dimension;
@@ -419,6 +436,24 @@ class BatchLearner : public Stage {
     }
     if (split_.active()) fill_validation(set->validation);
     return set;
+  }
+
+  // What spread_rows needs of every round given out; a record without arrival counts (a run
+  // before they were written) cannot be spread again the same way.
+  std::vector<learning::RoundArrivals> spread_arrivals() const {
+    std::vector<learning::RoundArrivals> out;
+    for (const GivenRound& r : rounds_) {
+      if (!r.arrived_positives || !r.arrived_negatives)
+        throw std::runtime_error(fmt::format("{}: round {} has no arrival counts (recorded before round_pick existed); "
+                                             "resume it with round_pick: oldest", recorder_.rounds_path().string(),
+                                             r.round));
+      learning::RoundArrivals a;
+      a.per_class = r.positives;
+      a.arrived[0] = *r.arrived_negatives;
+      a.arrived[1] = *r.arrived_positives;
+      out.push_back(a);
+    }
+    return out;
   }
 
   // The hand labels in the pool, then every held-out sample arrived so far.
@@ -466,6 +501,7 @@ class BatchLearner : public Stage {
   Resource<ClassifierModel> model_;
   Resource<ModelVerdict> gate_;
   learning::ValidationSplit split_;
+  bool spread_ = false;
   bool await_model_ = true;
   static constexpr std::chrono::seconds kLongWait{300};
   std::optional<std::chrono::steady_clock::time_point> waiting_since_;

@@ -40,6 +40,8 @@ std::vector<GivenRound> read_rounds(const std::filesystem::path& file) {
     g.positives = unsigned_entry(r, "positives", file, i);
     g.negatives = unsigned_entry(r, "negatives", file, i);
     g.rows = unsigned_entry(r, "rows", file, i);
+    if (r.contains("arrived_positives")) g.arrived_positives = unsigned_entry(r, "arrived_positives", file, i);
+    if (r.contains("arrived_negatives")) g.arrived_negatives = unsigned_entry(r, "arrived_negatives", file, i);
     if (g.round != i)
       throw std::runtime_error(fmt::format("{}: entry {} is round {}; rounds must be 0, 1, 2, ...", file.string(), i,
                                            g.round));
@@ -51,7 +53,11 @@ std::vector<GivenRound> read_rounds(const std::filesystem::path& file) {
 }  // namespace
 
 nlohmann::json GivenRound::to_json() const {
-  return {{"round", round}, {"sequence", sequence}, {"positives", positives}, {"negatives", negatives}, {"rows", rows}};
+  nlohmann::json j = {
+      {"round", round}, {"sequence", sequence}, {"positives", positives}, {"negatives", negatives}, {"rows", rows}};
+  if (arrived_positives) j["arrived_positives"] = *arrived_positives;
+  if (arrived_negatives) j["arrived_negatives"] = *arrived_negatives;
+  return j;
 }
 
 nlohmann::json to_json(const std::vector<GivenRound>& rounds) {

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
+#include <optional>
 #include <vector>
 
 #include "pnlidar/learning/sample_files.h"
@@ -21,6 +22,9 @@ struct GivenRound {
   std::uint64_t round = 0;
   std::uint64_t sequence = 0;  // the frame's header.sequence
   std::uint64_t positives = 0, negatives = 0, rows = 0;
+  // Samples of each class in the pool when it was given out (round_pick: spread); absent in
+  // records of runs before they were written.
+  std::optional<std::uint64_t> arrived_positives, arrived_negatives;
 
   nlohmann::json to_json() const;
 };

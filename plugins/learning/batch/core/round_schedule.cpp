@@ -50,4 +50,48 @@ void balanced_rows(std::span<const std::int8_t> labels, std::uint64_t per_class,
   }
 }
 
+namespace {
+
+// Takes `need` of the positions [0, available) of one class that are not taken yet: evenly
+// spaced over [from, available) when enough are free there, else all of those and then the
+// oldest free ones before `from`.
+void pick_class(std::vector<char>& taken, std::uint64_t from, std::uint64_t available, std::uint64_t need) {
+  std::vector<std::uint64_t> window;
+  for (std::uint64_t k = from; k < available; ++k)
+    if (!taken[k]) window.push_back(k);
+  if (window.size() >= need) {
+    const double stride = double(window.size()) / double(std::max<std::uint64_t>(need, 1));
+    for (std::uint64_t i = 0; i < need; ++i) taken[window[std::size_t((double(i) + 0.5) * stride)]] = 1;
+    return;
+  }
+  for (std::uint64_t k : window) taken[k] = 1;
+  need -= window.size();
+  for (std::uint64_t k = 0; k < from && need > 0; ++k)
+    if (!taken[k]) taken[k] = 1, --need;
+}
+
+}  // namespace
+
+void spread_rows(std::span<const std::int8_t> labels, std::span<const RoundArrivals> rounds,
+                 std::vector<std::uint32_t>& out) {
+  out.clear();
+  std::vector<std::uint32_t> of_class[2];  // positions in `labels`, per class, in arrival order
+  for (std::size_t k = 0; k < labels.size(); ++k) of_class[labels[k] > 0 ? 1 : 0].push_back(std::uint32_t(k));
+  std::vector<char> taken[2] = {std::vector<char>(of_class[0].size(), 0), std::vector<char>(of_class[1].size(), 0)};
+  std::uint64_t before = 0, from[2] = {0, 0};
+  for (const RoundArrivals& r : rounds) {
+    for (int c = 0; c < 2; ++c) {
+      const std::uint64_t available = std::min<std::uint64_t>(r.arrived[c], of_class[c].size());
+      const std::uint64_t need = r.per_class > before ? r.per_class - before : 0;
+      pick_class(taken[c], std::min(from[c], available), available, std::min(need, available));
+      from[c] = available;
+    }
+    before = std::max(before, r.per_class);
+  }
+  for (int c = 0; c < 2; ++c)
+    for (std::size_t i = 0; i < of_class[c].size(); ++i)
+      if (taken[c][i]) out.push_back(of_class[c][i]);
+  std::sort(out.begin(), out.end());
+}
+
 }  // namespace pnlidar::learning

@@ -61,4 +61,20 @@ class RoundSchedule {
 // of `labels`, in arrival order. `out` is cleared first.
 void balanced_rows(std::span<const std::int8_t> labels, std::uint64_t per_class, std::vector<std::uint32_t>& out);
 
+// A round as the spread pick needs it: its set's size per class, and how many samples of each
+// class had arrived when it was given out ([negatives, positives]).
+struct RoundArrivals {
+  std::uint64_t per_class = 0;
+  std::uint64_t arrived[2] = {0, 0};
+};
+
+// The rows of the last of `rounds`' sets, each round adding to the one before: round 0 takes
+// the first samples of each class; a later round takes its new samples of a class evenly spaced
+// over those that arrived since the round before it, so that a class that comes in bursts (every
+// cluster of a walk) is sampled across the round rather than from its first seconds. When fewer
+// arrived in that window than the round needs (the scarcer class), it takes every one of them
+// and then the oldest not yet taken. Rows come out in arrival order; `out` is cleared first.
+void spread_rows(std::span<const std::int8_t> labels, std::span<const RoundArrivals> rounds,
+                 std::vector<std::uint32_t>& out);
+
 }  // namespace pnlidar::learning

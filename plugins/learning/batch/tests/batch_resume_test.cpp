@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "learner_harness.h"
@@ -77,6 +78,48 @@ TEST(BatchLearnerResume, ContinuesThePoolAndTheRoundsAndSkipsReplayedFrames) {
   EXPECT_EQ(lines(all_origins), 11u);
   EXPECT_EQ(nlohmann::json::parse(read_text(dir / "samples/learner_rounds.json")), m["rounds"]);
   EXPECT_EQ(sample_files::read(samples).rows(), 10u);
+}
+
+// The rows of a set as (frame, cluster) pairs.
+std::vector<std::pair<std::uint64_t, std::int32_t>> origins_of(const TrainingSet& set) {
+  std::vector<std::pair<std::uint64_t, std::int32_t>> out;
+  for (const SampleOrigin& o : set.origins) out.emplace_back(o.sequence, o.cluster);
+  return out;
+}
+
+TEST(BatchLearnerResume, ASpreadRoundIsTheSameSetAfterAResume) {
+  const std::string rules = kRules + ", round_pick: spread";
+  // Round 0 at frame 2; then a burst of 8 positives and 3 negatives make round 1 at frame 4.
+  const std::vector<Inputs> frames = {{{"initial", batch(1, {1, -1, 1})}},
+                                      {{"negative", batch(2, {-1})}},
+                                      {{"positive", batch(3, {1, 1, 1, 1, 1, 1, 1, 1})}},
+                                      {{"negative", batch(4, {-1, -1, -1})}}};
+  ScratchDir alone, cut;
+  std::shared_ptr<const TrainingSet> uninterrupted;
+  {
+    Learner l(rules, alone.path());
+    for (const Inputs& in : frames) l.tick(in);
+    uninterrupted = l.tick();
+  }
+  ASSERT_TRUE(uninterrupted);
+  EXPECT_EQ(uninterrupted->round, 1u);
+  // Round 1's 3 new positives are spread over frame 3's eight (clusters 1, 4 and 6), not its
+  // first three.
+  const auto rows = origins_of(*uninterrupted);
+  std::vector<std::int32_t> from_frame3;
+  for (const auto& [frame, cluster] : rows)
+    if (frame == 3) from_frame3.push_back(cluster);
+  EXPECT_EQ(from_frame3, (std::vector<std::int32_t>{1, 4, 6}));
+  {
+    Learner l(rules, cut.path());
+    for (const Inputs& in : frames) l.tick(in);
+    l.tick();
+  }
+  Learner resumed(rules, cut.path(), true);
+  auto again = resumed.tick(frames[0]);  // the last round is given out once more at open
+  ASSERT_TRUE(again);
+  EXPECT_EQ(again->round, 1u);
+  EXPECT_EQ(origins_of(*again), rows);
 }
 
 TEST(BatchLearnerResume, GivesOutARoundThatFellDueJustBeforeTheStop) {

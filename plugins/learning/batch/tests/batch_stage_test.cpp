@@ -46,8 +46,10 @@ TEST(BatchLearner, PublishesRoundZeroAtTheInitialQuotaThenARoundPerRoundQuota) {
   auto m = l.metrics();
   EXPECT_EQ(m["kind"], "learning_batches");
   EXPECT_EQ(m["rounds"], nlohmann::json::parse(R"([
-      {"round": 0, "sequence": 12, "positives": 2, "negatives": 2, "rows": 4},
-      {"round": 1, "sequence": 21, "positives": 5, "negatives": 5, "rows": 10}])"));
+      {"round": 0, "sequence": 12, "positives": 2, "negatives": 2, "rows": 4,
+       "arrived_positives": 3, "arrived_negatives": 2},
+      {"round": 1, "sequence": 21, "positives": 5, "negatives": 5, "rows": 10,
+       "arrived_positives": 5, "arrived_negatives": 5}])"));
   EXPECT_EQ(m["totals"]["initial"], nlohmann::json::parse(R"({"batches": 2, "positives": 2, "negatives": 2})"));
   EXPECT_EQ(m["totals"]["positive"]["positives"], 3);
   EXPECT_EQ(m["totals"]["negative"]["negatives"], 3);

@@ -123,5 +123,46 @@ TEST(BalancedRows, TakesTheOldestOfEachClassInArrivalOrder) {
   EXPECT_TRUE(rows.empty());
 }
 
+RoundArrivals arrivals(std::uint64_t per_class, std::uint64_t negatives, std::uint64_t positives) {
+  RoundArrivals a;
+  a.per_class = per_class;
+  a.arrived[0] = negatives;
+  a.arrived[1] = positives;
+  return a;
+}
+
+TEST(SpreadRows, ARoundTakesItsNewSamplesEvenlyOverWhatArrivedSinceTheRoundBefore) {
+  // Positives come in a burst (rows 0-1 and 4-13), negatives one at a time (rows 2, 3, 14, 15).
+  const std::vector<std::int8_t> labels = {1, 1, -1, -1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, -1, -1};
+  std::vector<std::uint32_t> rows{99};
+  // Round 0: 2 of each, when 2 positives and 2 negatives had arrived.
+  const std::vector<RoundArrivals> first = {arrivals(2, 2, 2)};
+  spread_rows(labels, first, rows);
+  EXPECT_EQ(rows, (std::vector<std::uint32_t>{0, 1, 2, 3}));
+  // Round 1 adds 2 of each, when 4 negatives and all 12 positives had arrived: the positives
+  // from the ten since round 0 (rows 4-13), at 2.5 and 7.5 of 10, so rows 6 and 11; the
+  // negatives are the only two new ones.
+  const std::vector<RoundArrivals> second = {arrivals(2, 2, 2), arrivals(4, 4, 12)};
+  spread_rows(labels, second, rows);
+  EXPECT_EQ(rows, (std::vector<std::uint32_t>{0, 1, 2, 3, 6, 11, 14, 15}));
+  // The oldest pick takes the first of the burst instead.
+  balanced_rows(labels, 4, rows);
+  EXPECT_EQ(rows, (std::vector<std::uint32_t>{0, 1, 2, 3, 4, 5, 14, 15}));
+}
+
+TEST(SpreadRows, TheScarcerClassTakesAllItsNewOnesThenTheOldestWaiting) {
+  const std::vector<std::int8_t> labels = {1, -1, 1, -1, -1, 1, 1, 1, -1};
+  std::vector<std::uint32_t> rows;
+  // Round 0 takes 1 of each: the middle of the 3 negatives arrived (rows 1, 3, 4: row 3) and
+  // the second of the 2 positives (rows 0, 2: row 2). Round 1 needs 2 more of each. Positives:
+  // 2 of the 3 arrived since (rows 5, 6, 7: rows 5 and 7). Negatives: only row 8 arrived since,
+  // so row 8, then the oldest waiting, row 1.
+  const std::vector<RoundArrivals> rounds = {arrivals(1, 3, 2), arrivals(3, 4, 5)};
+  spread_rows(labels, rounds, rows);
+  EXPECT_EQ(rows, (std::vector<std::uint32_t>{1, 2, 3, 5, 7, 8}));
+  spread_rows(labels, std::span<const RoundArrivals>{}, rows);
+  EXPECT_TRUE(rows.empty());
+}
+
 }  // namespace
 }  // namespace pnlidar::learning
