@@ -23,32 +23,23 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/sdk/CMakeLists.txt")
   add_subdirectory(sdk)
 endif()
 
+# A GoogleTest executable that drives the built `pnlidar` CLI (PNLIDAR_CLI) over the source tree.
+function(pnlidar_cli_gtest name source)
+  add_executable(${name} ${source})
+  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(${name} PRIVATE pnlidar::framework nlohmann_json::nlohmann_json GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    PNLIDAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PNLIDAR_CLI="$<TARGET_FILE:pnlidar>" PNLIDAR_FIXTURE_DIR="")
+  add_dependencies(${name} pnlidar)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
 # The CLI's data commands with the built-in plugins.
-add_executable(cli_convert_test cli/convert_test.cpp)
-target_include_directories(cli_convert_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(cli_convert_test PRIVATE pnlidar::framework GTest::gtest_main)
-target_compile_definitions(cli_convert_test PRIVATE
-  PNLIDAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PNLIDAR_CLI="$<TARGET_FILE:pnlidar>" PNLIDAR_FIXTURE_DIR="")
-add_dependencies(cli_convert_test pnlidar)
-gtest_discover_tests(cli_convert_test DISCOVERY_TIMEOUT 60)
-
+pnlidar_cli_gtest(cli_convert_test cli/convert_test.cpp)
 # Offline training from labelled data: samples pipelines, `pnlidar train`, the model in a run.
-add_executable(cli_train_test cli/train_test.cpp)
-target_include_directories(cli_train_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(cli_train_test PRIVATE pnlidar::framework nlohmann_json::nlohmann_json GTest::gtest_main)
-target_compile_definitions(cli_train_test PRIVATE
-  PNLIDAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PNLIDAR_CLI="$<TARGET_FILE:pnlidar>" PNLIDAR_FIXTURE_DIR="")
-add_dependencies(cli_train_test pnlidar)
-gtest_discover_tests(cli_train_test DISCOVERY_TIMEOUT 60)
-
+pnlidar_cli_gtest(cli_train_test cli/train_test.cpp)
 # Real KITTI frames: the refinement turns no correctly segmented person wrong (issue 12).
-add_executable(cli_kitti_refine_test cli/kitti_refine_test.cpp)
-target_include_directories(cli_kitti_refine_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(cli_kitti_refine_test PRIVATE pnlidar::framework nlohmann_json::nlohmann_json GTest::gtest_main)
-target_compile_definitions(cli_kitti_refine_test PRIVATE
-  PNLIDAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PNLIDAR_CLI="$<TARGET_FILE:pnlidar>" PNLIDAR_FIXTURE_DIR="")
-add_dependencies(cli_kitti_refine_test pnlidar)
-gtest_discover_tests(cli_kitti_refine_test DISCOVERY_TIMEOUT 60)
+pnlidar_cli_gtest(cli_kitti_refine_test cli/kitti_refine_test.cpp)
 
 # `run --resume` after a kill -9: samples, rounds and the model carried over.
 add_test(NAME cli.resume
