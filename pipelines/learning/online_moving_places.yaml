@@ -7,8 +7,10 @@ description: >
   odometry drifts by decimetres over one place's minute, more than the still places allow, so
   a scan matcher (localization.scan_match) first corrects each scan's pose against a map of
   the hall's structure above people's heads; every stage after it places clusters in that
-  frame. The gate compares the models' AP on the long-evidence samples, not their
-  log-likelihood: with the robot driving, the validation negatives hold more mistakes (still
+  frame. The still places judge each side of an object by the views from about that side
+  (n_expert.view_sector: 15): a sensor driving round a person sees their width from one side
+  and their depth from another, which together cover a step. The gate compares the models'
+  AP on the long-evidence samples, not their log-likelihood: with the robot driving, the validation negatives hold more mistakes (still
   people), and a confident new model pays for each far more than the uncertain first one, so
   the likelihood gate kept the first model at two of five seeds (docs/learning.md). Nothing
   reads the truth.
@@ -21,6 +23,7 @@ set:
   - learner.max_rounds=8
   - ground.inputs.cloud=localize.cloud
   - classify.gate_score=ap
+  - n_expert.view_sector=15
 stages:
   - name: localize
     type: localization.scan_match

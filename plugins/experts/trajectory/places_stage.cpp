@@ -17,7 +17,14 @@ tx::PlaceRules place_rules_from(const Params& p) {
   r.match_iou = p.get<double>("match_iou");
   r.merged_area_ratio = p.get<double>("merged_area_ratio");
   r.forget_after = p.get<double>("forget_after");
+  r.view_sector = p.get<double>("view_sector");
   return r;
+}
+
+tx::Viewpoint viewpoint_of(const FloorTransform& to_world) {
+  tx::Viewpoint v;
+  to_world.apply(0.0, 0.0, 0.0, v.x, v.y);
+  return v;
 }
 
 }  // namespace
@@ -58,6 +65,12 @@ void StillPlacesStage::declare(Contract& c) {
       .above(0)
       .unit("s")
       .doc("a place unseen for this long is forgotten; one hidden for a while keeps its history");
+  c.param<double>("view_sector", d.view_sector)
+      .at_least(0)
+      .unit("deg")
+      .doc("for a sensor that moves: the views from each pair of neighbouring bearing sectors this wide must pass "
+           "the extent test too, since the widest and the deepest view of a person seen from all round come from "
+           "different sides and cover a step (0: no sectors, the whole-place test alone; else 10 to 180)");
   c.param<bool>("require_human", true)
       .doc("only the clusters classified human become negatives (the paper's N-expert: false positives "
            "corrected); false: every cluster of a still place");
@@ -114,7 +127,7 @@ void StillPlacesStage::process(FrameContext& f) {
   } else {
     footprints_.resize(n);
     for (std::size_t k = 0; k < n; ++k) footprints_[k] = world_footprint(d.clusters->boxes[k], to_world);
-    places_->observe(d.header.stamp, footprints_, verdicts_);
+    places_->observe(d.header.stamp, viewpoint_of(to_world), footprints_, verdicts_);
   }
   SampleBatch* batch = nullptr;
   for (std::size_t k = 0; k < n; ++k) {
@@ -138,7 +151,7 @@ void StillPlacesStage::judge_by_places(const Detections& d, const ClusterList& p
     throw std::runtime_error(fmt::format("frame {}: {} place clusters but {} boxes", seq, places.size(), places.boxes.size()));
   footprints_.resize(places.size());
   for (std::size_t p = 0; p < places.size(); ++p) footprints_[p] = world_footprint(places.boxes[p], to_world);
-  places_->observe(d.header.stamp, footprints_, place_verdicts_);
+  places_->observe(d.header.stamp, viewpoint_of(to_world), footprints_, place_verdicts_);
   std::uint32_t end = 0;
   for (std::uint32_t i : places.indices) end = std::max(end, i + 1);
   if (owner_.size() < end) owner_.resize(end, -1);  // -1 between frames: only the entries set here are reset

@@ -29,6 +29,8 @@ std::optional<std::string> PlaceRules::problem() const {
   if (!(match_iou > 0 && match_iou <= 1)) return "match_iou must be in (0, 1]";
   if (!(merged_area_ratio > 1)) return "merged_area_ratio must be > 1";
   if (!(forget_after > 0)) return "forget_after must be > 0";
+  if (!(view_sector == 0 || (view_sector >= 10 && view_sector <= 180)))
+    return "view_sector must be 0 (no sectors) or in [10, 180] degrees";
   return std::nullopt;
 }
 
@@ -39,23 +41,70 @@ double StillPlaces::Place::median_area(std::array<double, kAreas>& scratch) cons
   return scratch[n / 2];
 }
 
-void StillPlaces::Place::add(const Footprint& f, double stamp) {
-  last = f;
+void StillPlaces::Views::add(const Footprint& f, double stamp) {
+  if (!any) first = stamp;
+  last = stamp;
+  unite(f);
+  widest = std::max(widest, f.width()), deepest = std::max(deepest, f.depth());
+}
+
+// Another set's views: their union joins this one's, and their single largest views count.
+void StillPlaces::Views::add(const Views& v) {
+  if (!v.any) return;
+  first = any ? std::min(first, v.first) : v.first, last = any ? std::max(last, v.last) : v.last;
+  unite(v.united);
+  widest = std::max(widest, v.widest), deepest = std::max(deepest, v.deepest);
+}
+
+void StillPlaces::Views::unite(const Footprint& f) {
+  if (!any) united = f, any = true;
   united.min_x = std::min(united.min_x, f.min_x), united.min_y = std::min(united.min_y, f.min_y);
   united.max_x = std::max(united.max_x, f.max_x), united.max_y = std::max(united.max_y, f.max_y);
-  widest = std::max(widest, f.width()), deepest = std::max(deepest, f.depth());
+}
+
+bool StillPlaces::Views::within(double margin) const {
+  return united.width() <= widest + margin && united.depth() <= deepest + margin;
+}
+
+void StillPlaces::Place::add(const Footprint& f, double stamp, int sector) {
+  last = f;
+  all.add(f, stamp);
+  if (sector >= 0) by_sector[std::size_t(sector)].add(f, stamp);
   last_seen = stamp;
   areas[area_count % kAreas] = f.area();
   ++area_count;
 }
 
-bool StillPlaces::Place::still(double stamp, const PlaceRules& r) const {
-  return stamp - first_seen >= r.min_still_time && united.width() <= widest + r.extent_margin &&
-         united.depth() <= deepest + r.extent_margin;
+// With sectors, every pair of neighbouring sectors must pass too, and the views from about
+// the bearing of the latest must span the minimum time: a sensor that drives past an object
+// sees each side of it only for a few seconds, which a person's step seldom falls into, so the
+// place waits until the sensor sees it again from where it saw it a while ago. A sensor that
+// stands sees a place from one bearing, whose views then fall in one pair: the whole place.
+bool StillPlaces::Place::still(double stamp, const PlaceRules& r, std::size_t sectors, int sector) const {
+  if (stamp - first_seen < r.min_still_time || !all.within(r.extent_margin)) return false;
+  if (sectors == 0) return true;
+  double longest = 0;
+  for (std::size_t s = 0; s < sectors; ++s) {
+    if (!by_sector[s].any) continue;
+    Views pair = by_sector[s];
+    pair.add(by_sector[(s + 1) % sectors]);
+    if (!pair.within(r.extent_margin)) return false;
+    if (s == std::size_t(sector) || (s + 1) % sectors == std::size_t(sector))
+      longest = std::max(longest, pair.last - pair.first);
+  }
+  return longest >= r.min_still_time;
 }
 
 StillPlaces::StillPlaces(PlaceRules rules) : rules_(rules) {
   if (auto p = rules_.problem()) throw std::invalid_argument(*p);
+  if (rules_.view_sector > 0) sectors_ = std::size_t(std::ceil(360.0 / rules_.view_sector - 1e-9));
+}
+
+int StillPlaces::sector_of(const Footprint& f, const Viewpoint& from) const {
+  if (sectors_ == 0) return -1;
+  const double bearing = std::atan2(0.5 * (f.min_y + f.max_y) - from.y, 0.5 * (f.min_x + f.max_x) - from.x);
+  const double turns = (bearing + M_PI) / (2 * M_PI);  // [0, 1]
+  return int(std::min(sectors_ - 1, std::size_t(turns * double(sectors_))));
 }
 
 void StillPlaces::reset() {
@@ -89,18 +138,18 @@ void StillPlaces::match(std::span<const Footprint> footprints) {
   });
 }
 
-void StillPlaces::begin_place(const Footprint& f, double stamp, PlaceVerdict& v) {
-  Place p;
+void StillPlaces::begin_place(const Footprint& f, double stamp, int sector, PlaceVerdict& v) {
+  Place& p = places_.emplace_back();
   p.id = next_id_++;
-  p.united = f;
   p.first_seen = stamp;
-  p.add(f, stamp);
-  places_.push_back(p);
+  p.by_sector.resize(sectors_);
+  p.add(f, stamp, sector);
   ++counters_.places_begun;
-  v = {p.id, p.still(stamp, rules_), 0.0};
+  v = {p.id, p.still(stamp, rules_, sectors_, sector), 0.0};
 }
 
-void StillPlaces::observe(double stamp, std::span<const Footprint> footprints, std::vector<PlaceVerdict>& out) {
+void StillPlaces::observe(double stamp, const Viewpoint& from, std::span<const Footprint> footprints,
+                          std::vector<PlaceVerdict>& out) {
   ++counters_.frames;
   forget_unseen(stamp);
   out.assign(footprints.size(), PlaceVerdict{});
@@ -130,12 +179,13 @@ void StillPlaces::observe(double stamp, std::span<const Footprint> footprints, s
       continue;
     }
     if (place_of_[k] < 0) {
-      begin_place(f, stamp, out[k]);
+      begin_place(f, stamp, sector_of(f, from), out[k]);
       continue;
     }
     Place& p = places_[std::size_t(place_of_[k])];  // begin_place may have grown places_: index anew
-    p.add(f, stamp);
-    out[k] = {p.id, p.still(stamp, rules_), stamp - p.first_seen};
+    const int sector = sector_of(f, from);
+    p.add(f, stamp, sector);
+    out[k] = {p.id, p.still(stamp, rules_, sectors_, sector), stamp - p.first_seen};
     counters_.still_views += out[k].still;
   }
 }

@@ -8,7 +8,13 @@
 // wider or deeper than its widest and deepest single view: a still object partly hidden by
 // walkers shows parts of itself, which lie inside its full view; a person who steps moves
 // the view. A view much larger than the place's usual (`merged_area_ratio`) is the place
-// merged with a passer-by and is not its own: it neither joins nor spoils it. Unlike a track,
+// merged with a passer-by and is not its own: it neither joins nor spoils it. A sensor that
+// drives round an object sees its width from one side and its depth from another, so the
+// widest and deepest views of a person come from different sides and cover a step; with
+// `view_sector` the same test also holds for the views from each pair of neighbouring
+// bearing sectors, which see the object alike, and the views from about the latest one's
+// bearing must span `min_still_time` (for a sensor that stands, one pair of sectors holds
+// every view, so this is the whole-place test again). Unlike a track,
 // a place outlives occlusions: it is forgotten only when unseen for `forget_after`.
 // Framework-free; world-frame footprints in, a verdict per footprint out.
 
@@ -35,9 +41,15 @@ struct PlaceRules {
   double match_iou = 0.3;          // footprint IoU with a place's last view that continues it
   double merged_area_ratio = 1.5;  // a view this many times the place's median area is a merge
   double forget_after = 30.0;      // s unseen after which a place is gone
+  double view_sector = 0.0;        // degrees of bearing a sector of views spans; 0: no sectors
 
   // The first rule broken, or none.
   std::optional<std::string> problem() const;
+};
+
+// Where the sensor was, in the footprints' frame.
+struct Viewpoint {
+  double x = 0, y = 0;
 };
 
 struct PlaceVerdict {
@@ -59,22 +71,39 @@ class StillPlaces {
   // footprint that is not finite gets place -1 and counts as skipped. Every footprint joins
   // at most one place, and every place takes at most one footprint a frame, the best
   // overlapping pairs first.
-  void observe(double stamp, std::span<const Footprint> footprints, std::vector<PlaceVerdict>& out);
+  // `from` is the sensor's position, for `view_sector`.
+  void observe(double stamp, const Viewpoint& from, std::span<const Footprint> footprints,
+               std::vector<PlaceVerdict>& out);
+  void observe(double stamp, std::span<const Footprint> footprints, std::vector<PlaceVerdict>& out) {
+    observe(stamp, Viewpoint{}, footprints, out);
+  }
   void reset();
   std::size_t places() const { return places_.size(); }
   const PlaceCounters& counters() const { return counters_; }
 
  private:
   static constexpr std::size_t kAreas = 32;  // views kept for the median area
+  // The views of a place, together: their union and their largest single width and depth.
+  struct Views {
+    Footprint united;
+    double widest = 0, deepest = 0, first = 0, last = 0;  // first and last: stamps of the views
+    bool any = false;
+    void add(const Footprint& f, double stamp);
+    void add(const Views& v);
+    bool within(double margin) const;
+    void unite(const Footprint& f);
+  };
   struct Place {
     std::int64_t id = 0;
-    Footprint last, united;
-    double widest = 0, deepest = 0, first_seen = 0, last_seen = 0;
+    Footprint last;
+    Views all;
+    std::vector<Views> by_sector;  // one per sector with view_sector, else none
+    double first_seen = 0, last_seen = 0;
     std::array<double, kAreas> areas{};
     std::size_t area_count = 0;
     double median_area(std::array<double, kAreas>& scratch) const;
-    void add(const Footprint& f, double stamp);
-    bool still(double stamp, const PlaceRules& r) const;
+    void add(const Footprint& f, double stamp, int sector);
+    bool still(double stamp, const PlaceRules& r, std::size_t sectors, int sector) const;
   };
   struct Pair {
     double iou;
@@ -82,9 +111,11 @@ class StillPlaces {
   };
   void forget_unseen(double stamp);
   void match(std::span<const Footprint> footprints);
-  void begin_place(const Footprint& f, double stamp, PlaceVerdict& v);
+  void begin_place(const Footprint& f, double stamp, int sector, PlaceVerdict& v);
+  int sector_of(const Footprint& f, const Viewpoint& from) const;  // -1 without sectors
 
   PlaceRules rules_;
+  std::size_t sectors_ = 0;
   std::vector<Place> places_;
   std::int64_t next_id_ = 1;
   PlaceCounters counters_;

@@ -108,6 +108,30 @@ TEST(StillPlacesStage, UsesTheSensorPoseSoAMovingSensorSeesAStillObjectStill) {
   EXPECT_EQ(c.rows(), 1u);  // at 2.0 s
 }
 
+// The sensor drives past the object at 2 m/s, so its bearing turns from 45 to 96 degrees in
+// 3 s: with sectors, no bearing has seen it for the minimum time.
+Collected drive_past(testing::StageHarness& h) {
+  Collected c;
+  for (std::uint64_t k = 0; k < 30; ++k) {
+    Frame f = scene(k);
+    const double sx = 0.2 * double(k);
+    f.detections->header.has_pose = true;
+    f.detections->header.sensor_pose.x = sx;
+    auto list = std::make_shared<ClusterList>(*f.detections->clusters);
+    list->boxes[0].min[0] = float(5 - sx), list->boxes[0].max[0] = float(5.4 - sx);
+    f.detections->clusters = list;
+    if (auto b = feed(h, f, false)) c.batches.push_back(b);
+  }
+  return c;
+}
+
+TEST(StillPlacesStage, ViewSectorsTakeTheBearingFromTheSensorPose) {
+  testing::StageHarness without(stage("experts.still_places", "min_still_time: 2"));
+  EXPECT_EQ(drive_past(without).rows(), 1u);
+  testing::StageHarness with(stage("experts.still_places", "min_still_time: 2, view_sector: 15"));
+  EXPECT_EQ(drive_past(with).rows(), 0u) << "seen from each bearing for less than 2 s";
+}
+
 TEST(StillPlacesStage, NonFiniteBoxesGiveNothingAndABadFrameIsNamed) {
   testing::StageHarness h(stage("experts.still_places", "min_still_time: 0"));
   Frame f = scene(0);
@@ -222,7 +246,8 @@ TEST(StillPlacesStage, PlacesOfAnotherFrameOrCloudAreNamedErrors) {
 TEST(StillPlacesStage, RefusesRulesOutsideTheirRangeByParameter) {
   EXPECT_TRUE(testing::StageHarness::validate(stage("experts.still_places")).empty());
   for (const char* bad : {"min_still_time: -1", "extent_margin: -0.1", "match_iou: 0", "merged_area_ratio: 1",
-                          "forget_after: 0", "max_probability: 2", "max_place_samples: -1"}) {
+                          "forget_after: 0", "max_probability: 2", "max_place_samples: -1", "view_sector: 5",
+                          "view_sector: -15"}) {
     const Diagnostics d = testing::StageHarness::validate(stage("experts.still_places", bad));
     EXPECT_FALSE(d.empty()) << bad;
   }

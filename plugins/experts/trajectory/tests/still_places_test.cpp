@@ -110,6 +110,85 @@ TEST(StillPlaces, APlaceHiddenForAWhileKeepsItsHistoryAndOneUnseenTooLongIsForgo
   EXPECT_EQ(places.places(), 1u);
 }
 
+// A person's footprint seen from the sensor's side: the near half of their 0.45 m wide body.
+Footprint seen_from_west(double cx) { return {cx - 0.225, -0.225, cx - 0.025, 0.225}; }
+Footprint seen_from_south(double cx) { return {cx - 0.225, -0.225, cx + 0.225, -0.025}; }
+constexpr Viewpoint kWest{0, 0}, kSouth{5, -5};
+
+PlaceRules sector_rules() {
+  PlaceRules r = quick_rules();
+  r.forget_after = 5.0;
+  r.match_iou = 0.1;  // a view from another side overlaps the last one less
+  r.view_sector = 15;
+  return r;
+}
+
+// West for a second, south for a second, west again after a 0.1 m step: the south views are
+// as wide as the step's, so only the views from one side show it.
+PlaceVerdict walk_round_a_step(StillPlaces& places) {
+  std::vector<PlaceVerdict> out;
+  for (int i = 0; i <= 30; ++i) {
+    const double t = i * kDt;
+    const bool south = i >= 10 && i < 20;
+    const double cx = i < 20 ? 5.0 : 5.1;
+    places.observe(t, south ? kSouth : kWest, std::vector{south ? seen_from_south(cx) : seen_from_west(cx)}, out);
+  }
+  return out[0];
+}
+
+TEST(StillPlaces, ASectorsViewsShowAStepThatTheWidestViewFromAnotherSideHides) {
+  PlaceRules no_sectors = sector_rules();
+  no_sectors.view_sector = 0;
+  StillPlaces without(no_sectors), with(sector_rules());
+  EXPECT_TRUE(walk_round_a_step(without).still) << "the whole-place test alone misses the step";
+  EXPECT_FALSE(walk_round_a_step(with).still);
+}
+
+TEST(StillPlaces, WithSectorsAPlaceIsStillOnceSeenFromAboutTheSameBearingTheMinimumTimeApart) {
+  StillPlaces places(sector_rules());
+  std::vector<PlaceVerdict> out;
+  for (int i = 0; i < 10; ++i) places.observe(i * kDt, kWest, std::vector{seen_from_west(5)}, out);
+  for (int i = 10; i <= 25; ++i) places.observe(i * kDt, kSouth, std::vector{seen_from_south(5)}, out);
+  EXPECT_GE(out[0].seen_for, 2.0);
+  EXPECT_FALSE(out[0].still) << "seen from the south for 1.5 s only";
+  for (int i = 26; i <= 30; ++i) places.observe(i * kDt, kSouth, std::vector{seen_from_south(5)}, out);
+  EXPECT_TRUE(out[0].still) << "seen from the south for 2 s";
+  places.observe(3.1, kWest, std::vector{seen_from_west(5)}, out);
+  EXPECT_TRUE(out[0].still) << "seen from the west 3.1 s apart";
+}
+
+TEST(StillPlaces, ASensorThatStandsGetsTheSameVerdictsWithSectorsAsWithout) {
+  StillPlaces with(sector_rules());
+  PlaceRules r = sector_rules();
+  r.view_sector = 0;
+  StillPlaces plain(r);
+  std::vector<PlaceVerdict> a, b;
+  std::uint64_t state = 12345;
+  const auto uniform = [&state] {  // a small LCG: the same numbers on every platform
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return double(state >> 11) / double(1ULL << 53);
+  };
+  int still = 0;
+  for (int i = 0; i < 600; ++i) {
+    // Two objects 20 degrees apart; jitter, half-hidden views, and a step now and then.
+    std::vector<Footprint> fp;
+    for (double bearing : {0.1, 0.45}) {
+      const double step = i > 300 && bearing > 0.2 ? 0.12 : 0.0;
+      const double cx = 6 * std::cos(bearing) + step + 0.02 * uniform(), cy = 6 * std::sin(bearing) + 0.02 * uniform();
+      fp.push_back(uniform() < 0.2 ? box(cx + 0.2, cy, 0.2, 0.4) : box(cx, cy, 0.4, 0.4));
+    }
+    plain.observe(i * kDt, kWest, fp, a);
+    with.observe(i * kDt, kWest, fp, b);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      EXPECT_EQ(a[k].place, b[k].place) << "frame " << i;
+      EXPECT_EQ(a[k].still, b[k].still) << "frame " << i;
+      still += a[k].still;
+    }
+  }
+  EXPECT_GT(still, 100) << "the check compares still verdicts too, not only moving ones";
+}
+
 TEST(StillPlaces, EachPlaceTakesOneFootprintBestOverlapFirstWhateverTheOrder) {
   StillPlaces a(quick_rules()), b(quick_rules());
   std::vector<PlaceVerdict> va, vb;
@@ -153,6 +232,8 @@ TEST(StillPlaces, RulesOutsideTheirRangeAreRefusedByName) {
   EXPECT_EQ(refused([](PlaceRules& r) { r.match_iou = 0; }), "match_iou must be in (0, 1]");
   EXPECT_EQ(refused([](PlaceRules& r) { r.merged_area_ratio = 1; }), "merged_area_ratio must be > 1");
   EXPECT_EQ(refused([](PlaceRules& r) { r.forget_after = 0; }), "forget_after must be > 0");
+  EXPECT_EQ(refused([](PlaceRules& r) { r.view_sector = 5; }), "view_sector must be 0 (no sectors) or in [10, 180] degrees");
+  EXPECT_EQ(refused([](PlaceRules& r) { r.view_sector = std::nan(""); }), "view_sector must be 0 (no sectors) or in [10, 180] degrees");
   EXPECT_FALSE(PlaceRules{}.problem());
   EXPECT_THROW(StillPlaces(PlaceRules{.min_still_time = -1}), std::invalid_argument);
 }
