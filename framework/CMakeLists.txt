@@ -23,6 +23,7 @@ add_library(pnlidar_framework SHARED
   src/types_json.cpp
   src/shipped_files.cpp
   src/feature_set.cpp
+  src/sequence_range.cpp
   src/testing/stage_harness.cpp
 )
 add_library(pnlidar::framework ALIAS pnlidar_framework)

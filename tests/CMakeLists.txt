@@ -8,6 +8,7 @@ add_executable(framework_test
   framework/params_test.cpp
   framework/cli_test.cpp
   framework/feature_set_test.cpp
+  framework/sequence_range_test.cpp
   pipelines_validate_test.cpp)
 target_include_directories(framework_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(framework_test PRIVATE pnlidar::framework GTest::gtest_main)

@@ -15,6 +15,7 @@
 #include "pr_plot.h"
 #include "scoring_adapter.h"
 #include "pnlidar/scoring/truth_rules.h"
+#include "pnlidar/sequence_range.h"
 
 namespace pnlidar::plugins {
 
@@ -69,7 +70,7 @@ class ClassificationEvaluator : public Stage {
              "the test set is the labelled clusters, as in the paper)");
     c.param<std::vector<double>>("band_edges", {10.0, 20.0}).above(0).unit("m")
         .doc("increasing range band edges; [10, 20] gives bands 0-10, 10-20, 20+");
-    c.param<std::vector<std::int64_t>>("sequence_range", {0, -1}).length(2, 2).at_least(-1)
+    declare_sequence_range(c, "sequence_range")
         .doc("[first, last] header.sequence of the frames scored; last -1 = no end");
     c.param<bool>("require_model", true).doc("skip (and count) frames whose detections were made without a model");
     c.param<bool>("plot", true).doc("with an output folder, draw <name>_pr.png at close");
@@ -83,10 +84,7 @@ class ClassificationEvaluator : public Stage {
     for (std::size_t i = 1; i < edges.size(); ++i)
       if (edges[i] <= edges[i - 1])
         issues.push_back({"band_edges", fmt::format("edges must increase: {} follows {}", edges[i], edges[i - 1])});
-    const auto seq = p.get<std::vector<std::int64_t>>("sequence_range");
-    if (seq[0] < 0) issues.push_back({"sequence_range", "the first sequence number must be >= 0"});
-    if (seq[1] != -1 && seq[1] < seq[0])
-      issues.push_back({"sequence_range", fmt::format("last {} is before first {} (use -1 for no end)", seq[1], seq[0])});
+    check_sequence_range(p, "sequence_range", issues);
     const auto classes = p.get<std::vector<std::string>>("classes");
     if (classes.empty()) issues.push_back({"classes", "at least one truth class must count as human"});
     for (const auto& c : p.get<std::vector<std::string>>("ignore_classes"))
@@ -100,8 +98,7 @@ class ClassificationEvaluator : public Stage {
     truth_rules_ = {p.get<std::vector<std::string>>("classes"), p.get<std::vector<std::string>>("ignore_classes"),
                     std::uint32_t(p.get<std::int64_t>("min_points")), int(p.get<std::int64_t>("max_visibility")),
                     range[0], range[1]};
-    const auto seq = p.get<std::vector<std::int64_t>>("sequence_range");
-    first_sequence_ = seq[0], last_sequence_ = seq[1];
+    scored_ = *sequence_range_of(p, "sequence_range");
     require_model_ = p.get<bool>("require_model");
     plot_ = p.get<bool>("plot");
     score_ = eval::ClassificationScore({p.get<double>("min_iou"), p.get<std::vector<double>>("band_edges"),
@@ -115,7 +112,7 @@ class ClassificationEvaluator : public Stage {
     if (truth.header.sequence != seq)
       throw std::runtime_error(fmt::format("detections of scan {} arrived with the truth of scan {}: wire both "
                                            "from the same source", seq, truth.header.sequence));
-    if (std::int64_t(seq) < first_sequence_ || (last_sequence_ >= 0 && std::int64_t(seq) > last_sequence_)) {
+    if (!scored_.contains(seq)) {
       ++frames_outside_sequence_range_;
       return;
     }
@@ -199,7 +196,7 @@ class ClassificationEvaluator : public Stage {
   std::string name_;
   std::filesystem::path output_dir_;
   eval::TruthRules truth_rules_;
-  std::int64_t first_sequence_ = 0, last_sequence_ = -1;
+  SequenceRange scored_;
   bool require_model_ = true, plot_ = true;
   eval::ClassificationScore score_;
   std::uint64_t frames_without_model_ = 0, frames_outside_sequence_range_ = 0;

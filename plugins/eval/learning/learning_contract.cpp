@@ -6,6 +6,7 @@
 #include "pnlidar/types/ground_truth.h"
 #include "pnlidar/types/model.h"
 #include "pnlidar/types/samples.h"
+#include "pnlidar/sequence_range.h"
 
 namespace pnlidar::plugins {
 
@@ -42,9 +43,7 @@ void declare_learning_evaluator(Contract& c) {
           "classifier's decision at their frame (Kalal et al.)");
   c.param<bool>("check_rows", true)
       .doc("a sample whose feature row differs from its cluster's is unverifiable (row_mismatch), not trusted");
-  c.param<std::vector<std::int64_t>>("test_sequence_range", {})
-      .length(0, 2)
-      .at_least(-1)
+  declare_sequence_range(c, "test_sequence_range", /*may_be_empty=*/true)
       .doc("[first, last] header.sequence of the held-out frames (last -1: no end); [] = no held-out scoring");
   c.param<bool>("count_test_frames", false).doc("held-out frames also count in the rounds' frames, alpha and beta");
   c.param<double>("threshold", 0.5)
@@ -70,12 +69,7 @@ void declare_learning_evaluator(Contract& c) {
 }
 
 void validate_learning_evaluator(const Params& p, std::vector<ParamIssue>& issues) {
-  const auto test = p.get<std::vector<std::int64_t>>("test_sequence_range");
-  if (test.size() == 1) issues.push_back({"test_sequence_range", "give [first, last], or [] for no held-out set"});
-  if (test.size() == 2 && test[0] < 0) issues.push_back({"test_sequence_range", "the first sequence must be >= 0"});
-  if (test.size() == 2 && test[1] != -1 && test[1] < test[0])
-    issues.push_back(
-        {"test_sequence_range", fmt::format("last {} is before first {} (use -1 for no end)", test[1], test[0])});
+  check_sequence_range(p, "test_sequence_range", issues);
   const auto range = p.get<std::vector<double>>("range");
   if (range[1] != 0 && range[1] <= range[0])
     issues.push_back({"range", fmt::format("max {} must be above min {} (or 0 for no limit)", range[1], range[0])});

@@ -12,6 +12,7 @@
 #include "pnlidar/types/ground_truth.h"
 #include "pnlidar/types/point_cloud.h"
 #include "pnlidar/types/tracks.h"
+#include "pnlidar/sequence_range.h"
 
 namespace pnlidar::plugins {
 
@@ -47,16 +48,13 @@ class TrackingEvaluator : public Stage {
         .doc("the tracks' frame: the robot's odometry frame (the truth is mapped into it) or the true world");
     c.param<bool>("excuse_unscored", true)
         .doc("a track on a person of `classes` who is not scored this frame (hidden, too few points) is no false positive");
-    c.param<std::vector<std::int64_t>>("sequence_range", {0, -1}).length(2, 2).at_least(-1)
+    declare_sequence_range(c, "sequence_range")
         .doc("[first, last] truth header.sequence of the frames scored (last -1 = no end); e.g. the test scans after "
              "a pipeline's training segment");
   }
 
   static void validate(const Params& p, std::vector<ParamIssue>& issues) {
-    const auto seq = p.get<std::vector<std::int64_t>>("sequence_range");
-    if (seq[0] < 0) issues.push_back({"sequence_range", "the first sequence number must be >= 0"});
-    if (seq[1] != -1 && seq[1] < seq[0])
-      issues.push_back({"sequence_range", fmt::format("last {} is before first {} (use -1 for no end)", seq[1], seq[0])});
+    check_sequence_range(p, "sequence_range", issues);
   }
 
   void open(StageContext&, const Params& p) override {
@@ -65,8 +63,7 @@ class TrackingEvaluator : public Stage {
     min_points_ = std::uint32_t(p.get<std::int64_t>("min_points"));
     min_track_hits_ = std::uint32_t(p.get<std::int64_t>("min_track_hits"));
     odometry_frame_ = p.get<std::string>("frame") == "odometry";
-    const auto seq = p.get<std::vector<std::int64_t>>("sequence_range");
-    first_sequence_ = seq[0], last_sequence_ = seq[1];
+    scored_ = *sequence_range_of(p, "sequence_range");
     eval::ClearMotRules rules;
     rules.max_distance = p.get<double>("max_distance");
     rules.excuse_near_unscored = p.get<bool>("excuse_unscored");
@@ -80,7 +77,7 @@ class TrackingEvaluator : public Stage {
     const auto& tracks = f.in<TrackList>("tracks");
     const auto& truth = f.in<GroundTruth>("truth");
     const std::uint64_t sequence = truth.header.sequence;
-    if (std::int64_t(sequence) < first_sequence_ || (last_sequence_ >= 0 && std::int64_t(sequence) > last_sequence_)) {
+    if (!scored_.contains(sequence)) {
       ++frames_outside_;
       return;
     }
@@ -170,7 +167,7 @@ class TrackingEvaluator : public Stage {
   int max_visibility_ = 1;
   std::uint32_t min_points_ = 1, min_track_hits_ = 0;
   bool odometry_frame_ = true;
-  std::int64_t first_sequence_ = 0, last_sequence_ = -1;
+  SequenceRange scored_;
   std::uint64_t frames_outside_ = 0;
   eval::ClearMot score_;
   // Reused between frames.

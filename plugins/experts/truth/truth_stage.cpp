@@ -15,6 +15,7 @@
 #include "pnlidar/types/features.h"
 #include "pnlidar/types/ground_truth.h"
 #include "pnlidar/types/samples.h"
+#include "pnlidar/sequence_range.h"
 
 namespace pnlidar::plugins {
 
@@ -75,9 +76,7 @@ class TruthExpert : public Stage {
         .above(0)
         .at_most(1)
         .doc("stream mode: chance that an eligible positive is taken");
-    c.param("sequence_range", std::vector<std::int64_t>{0, -1})
-        .length(2, 2)
-        .at_least(-1)
+    declare_sequence_range(c, "sequence_range")
         .doc("[first, last] header.sequence of the frames labelled, inclusive; last -1: no end");
     c.param<std::int64_t>("min_points", 3).at_least(1).doc("clusters with fewer points are never labelled");
   }
@@ -85,10 +84,7 @@ class TruthExpert : public Stage {
   static void validate(const Params& p, std::vector<ParamIssue>& issues) {
     if (p.get<double>("negative_max_iou") > p.get<double>("min_iou"))
       issues.push_back({"negative_max_iou", "must not exceed min_iou"});
-    const auto range = p.get<std::vector<std::int64_t>>("sequence_range");
-    if (range.size() == 2 && range[0] < 0) issues.push_back({"sequence_range", "the first sequence must be >= 0"});
-    if (range.size() == 2 && range[1] >= 0 && range[1] < range[0])
-      issues.push_back({"sequence_range", "the last sequence must be -1 (no end) or >= the first"});
+    check_sequence_range(p, "sequence_range", issues);
     if (p.get<std::string>("mode") == "uniform")
       for (const char* name : {"positives", "negatives"})
         if (p.get<std::int64_t>(name) == 0)

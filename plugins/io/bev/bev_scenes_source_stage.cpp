@@ -9,6 +9,7 @@
 #include "bev_scene_payload.h"
 #include "bev_stages.h"
 #include "core/scene_file.h"
+#include "pnlidar/sequence_range.h"
 
 namespace pnlidar::plugins {
 
@@ -18,13 +19,17 @@ void BevScenesSource::declare(Contract& c) {
   c.doc("Reads the bird's-eye frames sinks.bev saved (save_scenes: true), in frame order").category(Category::Source);
   c.output<BevScenePayload>("scene", "one saved frame: what was drawn and how");
   c.path("dir").doc("a sinks.bev scenes folder (<output>/<dir>/scenes)");
-  c.param<std::vector<std::int64_t>>("sequence_range", {0, -1})
+  declare_sequence_range(c, "sequence_range")
       .doc("[first, last] frames read, inclusive; -1: no end");
+}
+
+void BevScenesSource::validate(const Params& p, std::vector<ParamIssue>& issues) {
+  check_sequence_range(p, "sequence_range", issues);
 }
 
 void BevScenesSource::open(StageContext& ctx, const Params& p) {
   const fs::path dir = p.get<std::string>("dir");
-  const auto range = p.get<std::vector<std::int64_t>>("sequence_range");
+  const SequenceRange range = *sequence_range_of(p, "sequence_range");
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw ParamError("dir", fmt::format("{}: no such folder", dir.string()));
   files_.clear();
@@ -35,7 +40,7 @@ void BevScenesSource::open(StageContext& ctx, const Params& p) {
     std::uint64_t seq = 0;
     const auto [ptr, err] = std::from_chars(stem.data(), stem.data() + stem.size(), seq);
     if (err != std::errc() || ptr != stem.data() + stem.size()) continue;
-    if (range.size() == 2 && (std::int64_t(seq) < range[0] || (range[1] >= 0 && std::int64_t(seq) > range[1]))) continue;
+    if (!range.contains(seq)) continue;
     files_.emplace_back(seq, e.path());
   }
   std::sort(files_.begin(), files_.end());

@@ -21,6 +21,7 @@
 #include "pnlidar/types/ground_truth.h"
 #include "pnlidar/types/point_cloud.h"
 #include "pnlidar/types/tracks.h"
+#include "pnlidar/sequence_range.h"
 
 namespace pnlidar::plugins {
 
@@ -57,7 +58,7 @@ class BevSink : public Stage {
     c.param("dir", "bev").doc("folder under the run's output folder");
     c.param("format", "png").choices({"png", "mp4", "both"}).doc("a PNG per drawn frame, one MP4 of the run, or both");
     c.param<std::int64_t>("every", 1).range(1, 1000000).doc("draw every n-th frame (trails and paths follow every frame)");
-    c.param<std::vector<std::int64_t>>("sequence_range", {0, -1})
+    declare_sequence_range(c, "sequence_range")
         .doc("[first, last] header.sequence of the frames drawn, inclusive; -1: no end");
     c.param<std::int64_t>("size", 800).range(64, 8192).unit("px").doc("the image's side");
     c.param<double>("range", 25.0).above(0).unit("m").doc("from the sensor to the image's edge");
@@ -76,9 +77,7 @@ class BevSink : public Stage {
 
   static void validate(const Params& p, std::vector<ParamIssue>& issues) {
     if (p.get<double>("z_low") >= p.get<double>("z_high")) issues.push_back({"z_high", "must be above z_low"});
-    const auto range = p.get<std::vector<std::int64_t>>("sequence_range");
-    if (range.size() != 2 || range[0] < 0 || (range[1] >= 0 && range[1] < range[0]))
-      issues.push_back({"sequence_range", "must be [first, last] with 0 <= first <= last, or last = -1"});
+    check_sequence_range(p, "sequence_range", issues);
 #ifndef PNLIDAR_BEV_VIDEO
     if (p.get<std::string>("format") != "png")
       issues.push_back({"format", "this build has no video writer (OpenCV videoio was not found): use png"});
@@ -104,9 +103,9 @@ class BevSink : public Stage {
     classes_ = p.get<std::vector<std::string>>("classes");
     min_iou_ = p.get<double>("min_iou");
     title_ = p.get<std::string>("title");
-    const auto range = p.get<std::vector<std::int64_t>>("sequence_range");
-    first_ = std::uint64_t(range[0]);
-    last_ = range[1] < 0 ? std::nullopt : std::optional<std::uint64_t>(std::uint64_t(range[1]));
+    const SequenceRange range = *sequence_range_of(p, "sequence_range");
+    first_ = range.first;
+    last_ = range.last;
     if (ctx.output_dir().empty()) {
       ctx.log().warn("no --output folder: nothing is drawn");
       return;

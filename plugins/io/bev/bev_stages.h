@@ -11,6 +11,7 @@ namespace pnlidar::plugins {
 class BevScenesSource : public Stage {
  public:
   static void declare(Contract& c);
+  static void validate(const Params& p, std::vector<ParamIssue>& issues);
   void open(StageContext& ctx, const Params& p) override;
   void process(FrameContext& f) override;
 

@@ -18,6 +18,7 @@
 #include "pnlidar/plugin.h"
 #include "pnlidar/types/model.h"
 #include "pnlidar/types/samples.h"
+#include "pnlidar/sequence_range.h"
 #include "sample_recorder.h"
 
 namespace pnlidar::plugins {
@@ -99,9 +100,7 @@ class BatchLearner : public Stage {
     c.param<std::int64_t>("validation_every", 4)
         .at_least(2)
         .doc("with validation: the tracks whose id is divisible by this are held out of training");
-    c.param("sequence_range", std::vector<std::int64_t>{0, -1})
-        .length(2, 2)
-        .at_least(-1)
+    declare_sequence_range(c, "sequence_range")
         .doc("[first, last] frames (SampleOrigin::sequence, inclusive; last -1: no end) whose samples are learned "
              "from or judge models; the others are counted as outside_range and dropped. Set it to the training "
              "scans, so that a run whose rounds outlast them never trains on its held-out scans");
@@ -111,10 +110,7 @@ class BatchLearner : public Stage {
   }
 
   static void validate(const Params& p, std::vector<ParamIssue>& issues) {
-    const auto range = p.get<std::vector<std::int64_t>>("sequence_range");
-    if (range.size() == 2 && range[0] < 0) issues.push_back({"sequence_range", "the first sequence must be >= 0"});
-    if (range.size() == 2 && range[1] >= 0 && range[1] < range[0])
-      issues.push_back({"sequence_range", "the last sequence must be -1 (no end) or >= the first"});
+    check_sequence_range(p, "sequence_range", issues);
   }
 
   void open(StageContext& ctx, const Params& p) override {

@@ -213,8 +213,8 @@ TEST(LearningStage, ValidationRefusesBadRanges) {
     return pnlidar::testing::StageHarness::validate("type: eval.learning\nparams: " + params + "\n").str();
   };
   EXPECT_NE(problems("{test_sequence_range: [5]}").find("give [first, last]"), std::string::npos);
-  EXPECT_NE(problems("{test_sequence_range: [9, 3]}").find("last 3 is before first 9"), std::string::npos);
-  EXPECT_NE(problems("{test_sequence_range: [-1, 3]}").find("first sequence must be >= 0"), std::string::npos);
+  EXPECT_NE(problems("{test_sequence_range: [9, 3]}").find("the last sequence, 3, is before the first, 9"), std::string::npos);
+  EXPECT_NE(problems("{test_sequence_range: [-1, 3]}").find("the first sequence is -1; it must be >= 0"), std::string::npos);
   EXPECT_NE(problems("{ignore_classes: [pedestrian]}").find("also in classes"), std::string::npos);
   EXPECT_NE(problems("{history_frames: 0}").find("history_frames"), std::string::npos);
   EXPECT_EQ(problems("{test_sequence_range: [100, -1]}"), "");

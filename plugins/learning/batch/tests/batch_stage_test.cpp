@@ -140,7 +140,7 @@ TEST(BatchLearner, LearnsOnlyFromFramesInsideItsSequenceRange) {
 TEST(BatchLearner, RefusesASequenceRangeThatEndsBeforeItBegins) {
   const auto d = testing::StageHarness::validate("type: learning.batch\nparams: {sequence_range: [100, 50]}");
   EXPECT_NE(d.str().find("params.sequence_range"), std::string::npos) << d.str();
-  EXPECT_NE(d.str().find("the last sequence must be -1 (no end) or >= the first"), std::string::npos) << d.str();
+  EXPECT_NE(d.str().find("the last sequence, 50, is before the first, 100"), std::string::npos) << d.str();
   EXPECT_TRUE(testing::StageHarness::validate("type: learning.batch\nparams: {sequence_range: [0, -1]}").empty());
 }
 
