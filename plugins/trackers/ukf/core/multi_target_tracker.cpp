@@ -175,9 +175,10 @@ void MultiTargetTracker::gate_and_associate() {
     const MeasurementPrediction& m = predicted_[i];
     if (!m.valid) continue;
     const double reach2 = squared_reach_of(tracks_[i]);
+    const bool bounded = reach2 < kOutside;  // reach off: the gate alone, no distance to take
     const Eigen::Vector2d at(tracks_[i].x(0), tracks_[i].x(2));
     for (std::size_t j = 0; j < cols; ++j) {
-      if ((world_[j] - at).squaredNorm() > reach2) continue;
+      if (bounded && (world_[j] - at).squaredNorm() > reach2) continue;
       const double d2 = m.distance2(config_.observation.residual(z_[j], m.z));
       if (d2 <= gate_) cost_[i * cols + j] = config_.correlation_log ? d2 + m.log_det_S : d2;
     }
