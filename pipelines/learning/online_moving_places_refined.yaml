@@ -11,8 +11,10 @@ description: >
   cluster that holds most of its points. Nothing reads the truth. Measured (docs/learning.md,
   2026-12-25): the places give as many negatives as unrefined ones, but some are people the
   refinement cut from the still object they stood beside (P- down to 0.55 a round), and the
-  final AP is lower than with the refined places (mean 0.901 against 0.906). Kept to
-  reproduce that measurement; online_moving_places.yaml is the pipeline to use.
+  final AP is lower than with the refined places (mean 0.901 against 0.906). Since the still
+  places are judged by side (view_sector, inherited), P- of a run is 0.79-0.90 and the mean
+  final AP 0.912 (docs/learning.md, "Still places seen from all round"), below the 0.922 that
+  its refined offline SVM sets. online_moving_places.yaml is the pipeline to use.
 set:
   - candidates.inputs.clusters=refine.clusters
   - n_expert.inputs.places=place_candidates.clusters
