@@ -9,8 +9,8 @@ description: >
   second a place (and every scan where the model calls it human); a place outlives the occlusions that end the tracks of still objects in a
   crowd, so most of the hall's furniture gives negatives, not only the few objects where nobody
   passes. A walker drags its place along, so a person who walked in and stopped never qualifies.
-  P-expert: every cluster of a human-like trajectory whose height is within 0.3 m of the
-  track's median (not parts of people) and whose width is within a factor 1.3 of its median (not
+  P-expert: every cluster of a human-like trajectory whose height is within 0.2 m of the
+  track's median (not parts of people) and whose width is within a factor 1.2 of its median (not
   a person merged with a neighbour). The learner keeps every 4th place and track out of
   training, and a retrained model replaces the one in use only if its mean log-likelihood on
   those long-evidence samples and the hand labels is no worse. Nothing reads the truth.
@@ -52,7 +52,7 @@ stages:
   - name: p_expert
     type: experts.p
     inputs: {tracks: track.tracks, detections: classify.detections}
-    params: {require_human: false, max_height_change: 0.3, max_width_ratio: 1.3}
+    params: {require_human: false, max_height_change: 0.2, max_width_ratio: 1.2}
   - name: n_expert
     type: experts.still_places
     inputs: {detections: classify.detections}
