@@ -9,9 +9,13 @@ description: >
   of the segmentation as a cluster of their own (about 900 of the 1,393 scored in the 50
   held-out scans, against about 550), so the detector finds more of them; the protocol AP,
   over the people that have a cluster, is a little lower, since those are harder. Its offline
-  baseline is offline_fidgeting_refined.yaml. Nothing reads the truth.
+  baseline is offline_fidgeting_refined.yaml. The P-expert keeps the 0.3 m and 1.3 it was
+  measured with: the 0.2 m and 1.2 of online_places.yaml end lower on refined clusters (mean
+  0.920 against 0.924, docs/learning.md). Nothing reads the truth.
 set:
   - candidates.inputs.clusters=refine.clusters
+  - p_expert.max_height_change=0.3
+  - p_expert.max_width_ratio=1.3
 stages:
   - name: refine
     type: clustering.refine
