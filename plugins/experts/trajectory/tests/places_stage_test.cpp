@@ -91,30 +91,13 @@ TEST(StillPlacesStage, AgreementHoldsBackWhatTheModelIsSureIsAPerson) {
   EXPECT_GT(h.metrics()["expert"]["contradicted"].get<int>(), 0);
 }
 
-TEST(StillPlacesStage, UsesTheSensorPoseSoAMovingSensorSeesAStillObjectStill) {
-  testing::StageHarness h(stage("experts.still_places", "min_still_time: 2"));
+// Three seconds of the scene with the sensor driving along x at `speed`; the still object
+// stays at world x 5 to 5.4, so its box in the sensor frame moves back.
+Collected drive_along_x(testing::StageHarness& h, double speed) {
   Collected c;
   for (std::uint64_t k = 0; k < 30; ++k) {
     Frame f = scene(k);
-    // The sensor drives along x at 0.5 m/s; the object stays at world x 5 to 5.4.
-    const double sx = 0.05 * double(k);
-    f.detections->header.has_pose = true;
-    f.detections->header.sensor_pose.x = sx;
-    auto list = std::make_shared<ClusterList>(*f.detections->clusters);
-    list->boxes[0].min[0] = float(5 - sx), list->boxes[0].max[0] = float(5.4 - sx);
-    f.detections->clusters = list;
-    if (auto b = feed(h, f, false)) c.batches.push_back(b);
-  }
-  EXPECT_EQ(c.rows(), 1u);  // at 2.0 s
-}
-
-// The sensor drives past the object at 2 m/s, so its bearing turns from 45 to 96 degrees in
-// 3 s: with sectors, no bearing has seen it for the minimum time.
-Collected drive_past(testing::StageHarness& h) {
-  Collected c;
-  for (std::uint64_t k = 0; k < 30; ++k) {
-    Frame f = scene(k);
-    const double sx = 0.2 * double(k);
+    const double sx = speed * 0.1 * double(k);
     f.detections->header.has_pose = true;
     f.detections->header.sensor_pose.x = sx;
     auto list = std::make_shared<ClusterList>(*f.detections->clusters);
@@ -125,11 +108,18 @@ Collected drive_past(testing::StageHarness& h) {
   return c;
 }
 
+TEST(StillPlacesStage, UsesTheSensorPoseSoAMovingSensorSeesAStillObjectStill) {
+  testing::StageHarness h(stage("experts.still_places", "min_still_time: 2"));
+  EXPECT_EQ(drive_along_x(h, 0.5).rows(), 1u);  // at 2.0 s
+}
+
+// At 2 m/s the object's bearing turns from 45 to 96 degrees in 3 s: with sectors, no bearing
+// has seen it for the minimum time.
 TEST(StillPlacesStage, ViewSectorsTakeTheBearingFromTheSensorPose) {
   testing::StageHarness without(stage("experts.still_places", "min_still_time: 2"));
-  EXPECT_EQ(drive_past(without).rows(), 1u);
+  EXPECT_EQ(drive_along_x(without, 2.0).rows(), 1u);
   testing::StageHarness with(stage("experts.still_places", "min_still_time: 2, view_sector: 15"));
-  EXPECT_EQ(drive_past(with).rows(), 0u) << "seen from each bearing for less than 2 s";
+  EXPECT_EQ(drive_along_x(with, 2.0).rows(), 0u) << "seen from each bearing for less than 2 s";
 }
 
 TEST(StillPlacesStage, NonFiniteBoxesGiveNothingAndABadFrameIsNamed) {
