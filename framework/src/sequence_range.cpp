@@ -2,7 +2,10 @@
 
 #include <algorithm>
 
+#include <stdexcept>
+
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "pnlidar/contract.h"
 #include "pnlidar/params.h"
@@ -36,6 +39,55 @@ std::optional<SequenceRange> sequence_range_of(const Params& p, const std::strin
   r.first = std::uint64_t(std::max<std::int64_t>(range[0], 0));
   if (range[1] >= 0) r.last = std::uint64_t(range[1]);
   return r;
+}
+
+namespace {
+
+bool integer_at_least(const nlohmann::json& v, std::int64_t min) {
+  return v.is_number_integer() && v.get<std::int64_t>() >= min;
+}
+
+// The indices i of a segment's frames first + i * stride that lie in `range`: [lo, hi], or
+// none.
+std::optional<std::pair<std::uint64_t, std::uint64_t>> indices_in(const FrameSegment& s, const SequenceRange& range) {
+  const std::uint64_t lo = s.first >= range.first ? 0 : (range.first - s.first + s.stride - 1) / s.stride;
+  std::uint64_t hi = s.count - 1;
+  if (range.last) {
+    if (*range.last < s.first) return std::nullopt;
+    hi = std::min(hi, (*range.last - s.first) / s.stride);
+  }
+  if (lo > hi) return std::nullopt;
+  return std::pair{lo, hi};
+}
+
+}  // namespace
+
+std::optional<FramePlan> FramePlan::announced_in(const nlohmann::json& description) {
+  if (!description.is_object() || !description.contains("segments")) return std::nullopt;
+  const nlohmann::json& rows = description["segments"];
+  if (!rows.is_array()) throw std::invalid_argument("'segments' is not a list: " + rows.dump());
+  std::vector<FrameSegment> segments;
+  for (const nlohmann::json& s : rows) {
+    if (!s.is_array() || s.size() != 3 || !integer_at_least(s[0], 0) || !integer_at_least(s[1], 1) ||
+        !integer_at_least(s[2], 1))
+      throw std::invalid_argument("segment " + s.dump() + " is not [first >= 0, count >= 1, stride >= 1]");
+    segments.push_back({s[0].get<std::uint64_t>(), s[1].get<std::uint64_t>(), s[2].get<std::uint64_t>()});
+  }
+  return FramePlan(std::move(segments));
+}
+
+std::uint64_t FramePlan::frames_in(const SequenceRange& range) const {
+  std::uint64_t n = 0;
+  for (const FrameSegment& s : segments_)
+    if (const auto i = indices_in(s, range)) n += i->second - i->first + 1;
+  return n;
+}
+
+std::optional<std::uint64_t> FramePlan::last_in(const SequenceRange& range) const {
+  std::optional<std::uint64_t> last;
+  for (const FrameSegment& s : segments_)
+    if (const auto i = indices_in(s, range)) last = std::max(last.value_or(0), s.first + i->second * s.stride);
+  return last;
 }
 
 }  // namespace pnlidar

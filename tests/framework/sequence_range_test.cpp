@@ -1,6 +1,7 @@
 // The [first, last] frame ranges stages take (pnlidar/sequence_range.h).
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "pnlidar/contract.h"
 #include "pnlidar/params.h"
@@ -61,6 +62,38 @@ TEST(SequenceRange, RefusesARangeThatBeginsBelowZeroOrEndsBeforeItBegins) {
   EXPECT_EQ(issues_of({9, 3}),
             std::vector<std::string>{"the last sequence, 3, is before the first, 9 (use -1 for no end)"});
   EXPECT_EQ(issues_of({7}), std::vector<std::string>{"give [first, last] (last -1: no end), or [] for none"});
+}
+
+TEST(FramePlan, CountsAndFindsTheLastAnnouncedFrameInARange) {
+  const auto plan = FramePlan::announced_in({{"segments", {{0, 600, 10}, {7200, 50, 96}}}});
+  ASSERT_TRUE(plan);
+  auto in = [&](std::uint64_t first, std::optional<std::uint64_t> last) { return plan->frames_in({first, last}); };
+  EXPECT_EQ(in(7200, std::nullopt), 50u);
+  EXPECT_EQ(in(0, 5990), 600u);
+  EXPECT_EQ(in(5, 25), 2u);       // 10 and 20
+  EXPECT_EQ(in(7200, 7296), 2u);  // 7200 and 7296
+  EXPECT_EQ(in(7201, 7295), 0u);
+  EXPECT_EQ(in(6000, 7000), 0u);
+  EXPECT_EQ(in(0, std::nullopt), 650u);
+  EXPECT_EQ(plan->last_in({0, 50}), 50u);
+  EXPECT_EQ(plan->last_in({0, 55}), 50u) << "55 is not planned";
+  EXPECT_EQ(plan->last_in({0, std::nullopt}), 7200u + 49 * 96);
+  EXPECT_EQ(plan->last_in({5991, 7000}), std::nullopt);
+}
+
+TEST(FramePlan, NoneWithoutAnAnnouncementAndAnErrorNamingABadSegment) {
+  EXPECT_FALSE(FramePlan::announced_in(nlohmann::json::object()));
+  EXPECT_FALSE(FramePlan::announced_in(nullptr));
+  for (const nlohmann::json& bad : {nlohmann::json{{0, 5, 0}}, nlohmann::json{{0, 0, 1}}, nlohmann::json{{-1, 5, 1}},
+                                    nlohmann::json{{0, 5}}, nlohmann::json{{"a", 5, 1}}}) {
+    try {
+      FramePlan::announced_in({{"segments", bad}});
+      ADD_FAILURE() << "accepted " << bad.dump();
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(bad[0].dump()), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_THROW(FramePlan::announced_in({{"segments", 3}}), std::invalid_argument);
 }
 
 }  // namespace

@@ -20,6 +20,7 @@
 #include "learning_state.h"
 #include "pnlidar/executor.h"
 #include "pnlidar/plugin.h"
+#include "pnlidar/sequence_range.h"
 #include "pnlidar/types/detections.h"
 #include "pnlidar/types/ground_truth.h"
 #include "pnlidar/types/model.h"
@@ -32,18 +33,6 @@ namespace pnlidar::plugins {
 namespace {
 
 using scoring_adapter::axis_box;
-
-// The source's announced frame plan ({"segments": [[first, count, stride], ...]}), if any.
-std::optional<std::vector<eval::PlannedSegment>> announced_plan(const nlohmann::json& about) {
-  if (!about.is_object() || !about.contains("segments")) return std::nullopt;
-  std::vector<eval::PlannedSegment> plan;
-  for (const auto& s : about["segments"]) {
-    if (!s.is_array() || s.size() != 3)
-      throw std::runtime_error("the truth input's announced segments are unusable: " + about["segments"].dump());
-    plan.push_back({s[0].get<std::int64_t>(), s[1].get<std::int64_t>(), s[2].get<std::int64_t>()});
-  }
-  return plan;
-}
 
 }  // namespace
 
@@ -59,9 +48,7 @@ class LearningEvaluator : public Stage {
     history_ = eval::LabelHistory(p.get<std::size_t>("history_frames"));
     check_rows_ = p.get<bool>("check_rows");
     corrections_only_ = p.get<std::string>("recall_counts") == "corrections";
-    const auto test = p.get<std::vector<std::int64_t>>("test_sequence_range");
-    has_test_ = test.size() == 2;
-    if (has_test_) test_first_ = test[0], test_last_ = test[1];
+    test_range_ = sequence_range_of(p, "test_sequence_range");
     count_test_frames_ = p.get<bool>("count_test_frames");
     threshold_ = float(p.get<double>("threshold"));
     const auto range = p.get<std::vector<double>>("range");
@@ -77,7 +64,7 @@ class LearningEvaluator : public Stage {
       state_path_ = output_dir_ / fmt::format("{}_state.json", name_);
       if (ctx.resuming()) restore_state(ctx);
     }
-    if (has_test_) plan_test_set(ctx);
+    if (test_range_) plan_test_set(ctx);
     if (p.get<bool>("sample_log") && !output_dir_.empty()) open_sample_log(ctx);
   }
 
@@ -179,13 +166,14 @@ class LearningEvaluator : public Stage {
 
  private:
   void plan_test_set(StageContext& ctx) {
-    const auto plan = announced_plan(ctx.input_description("truth"));
-    if (!plan) return;
+    std::optional<FramePlan> plan;
     try {
-      expected_test_frames_ = eval::planned_frames_in(*plan, test_first_, test_last_);
+      plan = FramePlan::announced_in(ctx.input_description("truth"));
     } catch (const std::invalid_argument& e) {
       throw std::runtime_error(fmt::format("the truth input's announced segments are unusable: {}", e.what()));
     }
+    if (!plan) return;
+    expected_test_frames_ = plan->frames_in(*test_range_);
     if (*expected_test_frames_ == 0)
       throw ParamError("test_sequence_range",
                        fmt::format("none of the frames the source announced ({}) is in the held-out range",
@@ -193,7 +181,7 @@ class LearningEvaluator : public Stage {
   }
 
   bool in_test_range(std::uint64_t seq) const {
-    return has_test_ && std::int64_t(seq) >= test_first_ && (test_last_ < 0 || std::int64_t(seq) <= test_last_);
+    return test_range_ && test_range_->contains(seq);
   }
 
   static void check_shape(const Detections& det) {
@@ -274,7 +262,7 @@ class LearningEvaluator : public Stage {
       throw std::runtime_error(fmt::format("held-out scan {}: {}", seq, e.what()));
     }
     const bool last_planned = expected_test_frames_ && held_out_.frames() >= *expected_test_frames_;
-    if (last_planned || (test_last_ >= 0 && std::int64_t(seq) == test_last_)) test_complete_ = true;
+    if (last_planned || (test_range_ && test_range_->last == seq)) test_complete_ = true;
   }
 
   void check_samples(FrameContext& f, const char* port, std::int64_t round) {
@@ -345,7 +333,7 @@ class LearningEvaluator : public Stage {
     const auto model = model_.get();
     if (!model) return;
     rounds_[model->round].model = {std::string(model->family()), model->positives, model->negatives};
-    if (has_test_) queue_for_scoring(model);
+    if (test_range_) queue_for_scoring(model);
   }
 
   // Resumed: the models of the rounds before the restart, to be scored on the held-out frames too.
@@ -358,7 +346,7 @@ class LearningEvaluator : public Stage {
       if (!m) continue;
       eval::RoundRecord& r = rounds_[m->round];
       if (!r.model) r.model = {std::string(m->family()), m->positives, m->negatives};
-      if (has_test_) queue_for_scoring(m);
+      if (test_range_) queue_for_scoring(m);
     }
   }
 
@@ -399,7 +387,7 @@ class LearningEvaluator : public Stage {
     rounds_[v->round].gate = eval::GateFacts{v->accepted, v->reason, v->score_old, v->score_new};
     if (!v->accepted && v->candidate) {
       rounds_[v->round].model = {std::string(v->candidate->family()), v->candidate->positives, v->candidate->negatives};
-      if (has_test_) queue_for_scoring(v->candidate);
+      if (test_range_) queue_for_scoring(v->candidate);
     }
   }
 
@@ -436,8 +424,8 @@ class LearningEvaluator : public Stage {
   std::ofstream sample_log_;
   eval::TruthRules truth_rules_;
   double min_iou_ = 0.5;
-  bool check_rows_ = true, corrections_only_ = false, has_test_ = false, count_test_frames_ = false;
-  std::int64_t test_first_ = 0, test_last_ = -1;
+  bool check_rows_ = true, corrections_only_ = false, count_test_frames_ = false;
+  std::optional<SequenceRange> test_range_;  // none: no held-out scoring
   float threshold_ = 0.5f;
   std::optional<std::uint64_t> expected_test_frames_;
 

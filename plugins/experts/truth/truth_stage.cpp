@@ -23,28 +23,6 @@ namespace {
 
 experts::AxisBox axis_box(const Box3& b) { return {b.min, b.max}; }
 
-// The last frame at or before `hi` (any, when hi < 0) and at or after `lo` that a source's
-// announced segments [[first, count, stride], ...] will produce; nullopt when none is in range.
-// Throws std::invalid_argument when the announcement is not such a list.
-std::optional<std::uint64_t> last_planned(const nlohmann::json& segments, std::int64_t lo, std::int64_t hi) {
-  std::optional<std::uint64_t> last;
-  if (!segments.is_array()) throw std::invalid_argument("'segments' is not a list");
-  auto at_least = [](const nlohmann::json& v, std::int64_t min) {
-    return v.is_number_integer() && v.get<std::int64_t>() >= min;
-  };
-  for (const auto& s : segments) {
-    if (!s.is_array() || s.size() != 3 || !at_least(s[0], 0) || !at_least(s[1], 1) || !at_least(s[2], 1))
-      throw std::invalid_argument("segment " + s.dump() + " is not [first >= 0, count >= 1, stride >= 1]");
-    const auto first = s[0].get<std::uint64_t>(), count = s[1].get<std::uint64_t>(), stride = s[2].get<std::uint64_t>();
-    std::uint64_t top = first + (count - 1) * stride;
-    if (hi >= 0) top = std::min(top, std::uint64_t(hi));
-    if (top < first) continue;
-    const std::uint64_t seq = first + (top - first) / stride * stride;
-    if (seq >= std::uint64_t(lo)) last = std::max(last.value_or(0), seq);
-  }
-  return last;
-}
-
 }  // namespace
 
 class TruthExpert : public Stage {
@@ -98,8 +76,7 @@ class TruthExpert : public Stage {
     uniform_ = p.get<std::string>("mode") == "uniform";
     positives_ = std::uint64_t(p.get<std::int64_t>("positives"));
     negatives_ = std::uint64_t(p.get<std::int64_t>("negatives"));
-    const auto range = p.get<std::vector<std::int64_t>>("sequence_range");
-    lo_ = range[0], hi_ = range[1];
+    range_ = *sequence_range_of(p, "sequence_range");
     seed_ = ctx.seed();
     stream_ = experts::StreamPicker({positives_, negatives_, p.get<double>("keep_probability")}, seed_);
 
@@ -121,8 +98,7 @@ class TruthExpert : public Stage {
     const std::uint64_t seq = features.header.sequence;
     check(features, truth);
     if (uniform_ && emitted_) return;
-    const bool in_range = seq >= std::uint64_t(lo_) && (hi_ < 0 || seq <= std::uint64_t(hi_));
-    if (in_range) {
+    if (range_.contains(seq)) {
       label(features, truth);
       ++frames_;
       if (uniform_)
@@ -168,24 +144,25 @@ class TruthExpert : public Stage {
   // segment ends with the range and the next frame is far past it.
   void plan_emission(StageContext& ctx) {
     const nlohmann::json& about = ctx.input_description("truth");
-    if (about.is_object() && about.contains("segments")) {
-      std::optional<std::uint64_t> last;
-      try {
-        last = last_planned(about["segments"], lo_, hi_);
-      } catch (const std::invalid_argument& e) {
-        throw std::runtime_error(fmt::format("the truth input's announced segments are unusable: {}", e.what()));
-      }
+    std::optional<FramePlan> plan;
+    try {
+      plan = FramePlan::announced_in(about);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(fmt::format("the truth input's announced segments are unusable: {}", e.what()));
+    }
+    if (plan) {
+      const std::optional<std::uint64_t> last = plan->last_in(range_);
       if (!last)
         throw ParamError("sequence_range", fmt::format("none of the frames the source announced ({}) is in the range",
                                                        about["segments"].dump()));
       emit_at_ = *last;
       return;
     }
-    if (hi_ < 0)
+    if (!range_.last)
       throw ParamError("sequence_range",
                        "uniform mode must know where the range ends: give its last sequence, or use a source that "
                        "announces its frames (sources.simulator)");
-    emit_at_ = std::uint64_t(hi_);
+    emit_at_ = *range_.last;
   }
 
   void check(const FeatureMatrix& features, const GroundTruth& truth) {
@@ -301,7 +278,7 @@ class TruthExpert : public Stage {
   experts::LabelRules rules_;
   bool uniform_ = false;
   std::uint64_t positives_ = 0, negatives_ = 0;
-  std::int64_t lo_ = 0, hi_ = -1;
+  SequenceRange range_;
   std::uint64_t seed_ = 0;
   std::uint64_t emit_at_ = 0;  // uniform: the sequence at (or past) which the sample is emitted
   // What every frame's features must be.

@@ -60,22 +60,4 @@ void HeldOutSet::clear() {
   rows_.clear();
 }
 
-std::uint64_t planned_frames_in(std::span<const PlannedSegment> plan, std::int64_t first, std::int64_t last) {
-  std::uint64_t n = 0;
-  for (const PlannedSegment& s : plan) {
-    if (s.stride < 1)
-      throw std::invalid_argument("a segment's stride must be at least 1, got " + std::to_string(s.stride));
-    if (s.count <= 0) continue;
-    // Frames first + i * stride, i in [0, count): those inside [first, last].
-    const std::int64_t lo_i = s.first >= first ? 0 : (first - s.first + s.stride - 1) / s.stride;
-    std::int64_t hi_i = s.count - 1;
-    if (last >= 0) {
-      if (last < s.first) continue;
-      hi_i = std::min(hi_i, (last - s.first) / s.stride);
-    }
-    if (hi_i >= lo_i) n += std::uint64_t(hi_i - lo_i + 1);
-  }
-  return n;
-}
-
 }  // namespace pnlidar::eval

@@ -55,13 +55,4 @@ class HeldOutSet {
   std::vector<float> probability_;  // scratch of score()
 };
 
-// One segment of a source's announced frame plan: frames first, first + stride, ... (count).
-struct PlannedSegment {
-  std::int64_t first = 0, count = 0, stride = 1;
-};
-
-// How many planned frames have a sequence in [first, last] (last -1: no end). Throws
-// std::invalid_argument for a stride below 1.
-std::uint64_t planned_frames_in(std::span<const PlannedSegment> plan, std::int64_t first, std::int64_t last);
-
 }  // namespace pnlidar::eval

@@ -97,17 +97,5 @@ TEST(HeldOutSet, RefusesRowsThatDoNotFit) {
   EXPECT_EQ(set.dimension(), 3u);
 }
 
-TEST(PlannedFrames, CountsTheAnnouncedFramesInARange) {
-  const std::vector<PlannedSegment> plan{{0, 600, 10}, {7200, 50, 96}};
-  EXPECT_EQ(planned_frames_in(plan, 7200, -1), 50u);
-  EXPECT_EQ(planned_frames_in(plan, 0, 5990), 600u);
-  EXPECT_EQ(planned_frames_in(plan, 5, 25), 2u);       // 10 and 20
-  EXPECT_EQ(planned_frames_in(plan, 7200, 7296), 2u);  // 7200 and 7296
-  EXPECT_EQ(planned_frames_in(plan, 7201, 7295), 0u);
-  EXPECT_EQ(planned_frames_in(plan, 6000, 7000), 0u);
-  EXPECT_EQ(planned_frames_in(plan, 0, -1), 650u);
-  EXPECT_THROW(planned_frames_in(std::vector<PlannedSegment>{{0, 5, 0}}, 0, -1), std::invalid_argument);
-}
-
 }  // namespace
 }  // namespace pnlidar::eval
