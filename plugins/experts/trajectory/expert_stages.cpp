@@ -38,6 +38,8 @@ tx::PositiveRules positive_rules_from(const Params& p) {
   r.max_height_change = p.get<double>("max_height_change");
   r.max_width_ratio = p.get<double>("max_width_ratio");
   r.min_probability = p.get<double>("min_probability");
+  r.escort_distance = p.get<double>("escort_distance");
+  r.escort_height = p.get<double>("escort_height");
   return r;
 }
 
@@ -80,6 +82,17 @@ void PositiveExpertStage::declare(Contract& c) {
       .range(0, 1)
       .doc("agreement: a cluster the classifier gave a P(human) below this is held back, not given out: the model "
            "in use contradicts the expert with high confidence (0: none, the paper)");
+  c.param<double>("escort_distance", 0.0)
+      .at_least(0)
+      .unit("m")
+      .doc("a track that keeps within this of another track over its latest min_duration, and whose median height "
+           "is escort_height or more below that track's, is refused: a trolley, a pram or a child a person pushes "
+           "or leads walks like a person (0: no such test, the paper)");
+  c.param<double>("escort_height", tx::PositiveRules{}.escort_height)
+      .at_least(0)
+      .unit("m")
+      .doc("how much taller the track beside it must be (median box heights) for escort_distance to refuse a "
+           "track; two adults side by side are not refused");
 }
 
 template <>
@@ -220,6 +233,7 @@ nlohmann::json TrajectoryExpertStage<K>::metrics() const {
   m["batches"] = batches_;
   if constexpr (K == ExpertKind::Positive) {
     m["failed"]["never_human"] = expert_->counters().failed_never_human;
+    m["failed"]["escorted"] = expert_->counters().failed_escorted;
     m["carried"] = expert_->counters().carried;
     m["inconsistent_height"] = expert_->counters().inconsistent_height;
     m["inconsistent_width"] = expert_->counters().inconsistent_width;

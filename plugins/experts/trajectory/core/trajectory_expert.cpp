@@ -1,5 +1,6 @@
 #include "trajectory_expert.h"
 
+#include <cmath>
 #include <stdexcept>
 #include <type_traits>
 #include <string>
@@ -78,6 +79,13 @@ void TrajectoryExpert::judge(std::int64_t id, Track& t) {
         }
       },
       rules_);
+  if (const auto* p = std::get_if<PositiveRules>(&rules_); p && v.accepted) {
+    t.escorted = t.escorted || escorted(id, t, *p);
+    if (t.escorted) {
+      v.failures |= kEscorted;
+      v.accepted = false;
+    }
+  }
   t.accepted_now = v.accepted;
   if (!v.judged) return;
   if (const auto* p = std::get_if<PositiveRules>(&rules_)) {
@@ -99,6 +107,7 @@ void TrajectoryExpert::judge(std::int64_t id, Track& t) {
   counters_.failed_moved_since_birth += (v.failures & kMovedSinceBirth) != 0;
   counters_.failed_too_young += (v.failures & kTooYoung) != 0;
   counters_.failed_grown_since_birth += (v.failures & kGrewSinceBirth) != 0;
+  counters_.failed_escorted += (v.failures & kEscorted) != 0;
   if (!v.accepted) {
     carry(id, t);
     return;
@@ -110,6 +119,22 @@ void TrajectoryExpert::judge(std::int64_t id, Track& t) {
   const std::size_t end = v.stats.first + v.stats.entries;
   for (std::size_t i = v.stats.first; i < end; ++i)
     if (!offer(id, t, i)) break;
+}
+
+bool TrajectoryExpert::escorted(std::int64_t id, const Track& t, const PositiveRules& rules) const {
+  if (rules.escort_distance <= 0 || t.ring.empty()) return false;
+  const TrackEntry& last = t.ring.back();
+  const double since = last.stamp - rules.min_duration;
+  double own_height = -1;  // computed once a neighbour is near
+  for (const auto& [other_id, other] : tracks_) {
+    if (other_id == id || other.ring.empty()) continue;
+    const TrackEntry& near = other.ring.back();
+    if (std::hypot(near.x - last.x, near.y - last.y) > rules.escort_distance) continue;
+    if (own_height < 0) own_height = median_height(t.ring);
+    if (median_height(other.ring) < own_height + rules.escort_height) continue;
+    if (keeps_beside(t.ring, since, other.ring, rules.escort_distance)) return true;
+  }
+  return false;
 }
 
 bool TrajectoryExpert::offer(std::int64_t id, Track& t, std::size_t i) {
@@ -148,7 +173,7 @@ bool TrajectoryExpert::offer(std::int64_t id, Track& t, std::size_t i) {
 
 void TrajectoryExpert::carry(std::int64_t id, Track& t) {
   const auto* rules = std::get_if<PositiveRules>(&rules_);
-  if (!rules || rules->carry_time <= 0 || t.last_accepted < 0) return;
+  if (!rules || rules->carry_time <= 0 || t.last_accepted < 0 || t.escorted) return;
   if (t.ring.back().stamp - t.last_accepted > rules->carry_time + 1e-6) return;
   const std::uint64_t before = counters_.samples;
   offer(id, t, t.ring.size() - 1);

@@ -39,6 +39,7 @@ struct ExpertCounters {
   // Judgements that failed each test (one judgement may fail several).
   std::uint64_t failed_path = 0, failed_speed = 0, failed_variance = 0, failed_spread = 0, failed_never_human = 0;
   std::uint64_t failed_moved_since_birth = 0, failed_too_young = 0, failed_grown_since_birth = 0;
+  std::uint64_t failed_escorted = 0;  // P-expert: judgements refused by escort_distance
   std::uint64_t spaced_out = 0;  // entries of accepted stretches skipped by min_interval
   std::uint64_t carried = 0;     // P-expert: samples of tracks no longer accepted (carry_time)
   std::uint64_t inconsistent_height = 0;  // P-expert: clusters refused by max_height_change
@@ -91,6 +92,7 @@ class TrajectoryExpert {
     bool ever_human = false;  // some entry, kept or dropped, was classified human
     bool judged = false, accepted_once = false, accepted_now = false;
     bool added = false, ended = false;
+    bool escorted = false;    // P-expert: found beside a taller track once (escort_distance)
     std::uint64_t seen_frame = 0;
     std::size_t samples = 0;
     double last_sample_stamp = 0;
@@ -106,6 +108,8 @@ class TrajectoryExpert {
   double evidence_of(const Track& t) const;
 
   void judge(std::int64_t id, Track& t);
+  // P-expert, escort_distance: whether track `id` keeps beside a taller live track.
+  bool escorted(std::int64_t id, const Track& t, const PositiveRules& rules) const;
   void emit(std::int64_t id, Track& t, std::size_t i);
 
   Rules rules_;

@@ -40,6 +40,8 @@ std::optional<std::string> PositiveRules::problem() const {
   if (!(max_height_change >= 0)) return "max_height_change must be >= 0";
   if (!(max_width_ratio == 0 || max_width_ratio >= 1)) return "max_width_ratio must be 0 (off) or >= 1";
   if (!(min_probability >= 0 && min_probability < 1)) return "min_probability must be in [0, 1)";
+  if (!(escort_distance >= 0)) return "escort_distance must be >= 0";
+  if (!(escort_height >= 0)) return "escort_height must be >= 0";
   return std::nullopt;
 }
 
@@ -192,5 +194,19 @@ bool negative_sample(const TrackEntry& e, const NegativeRules& rules) {
 // NaN (no model yet) compares false both ways: never held back.
 bool contradicted(const TrackEntry& e, const PositiveRules& rules) { return e.probability < rules.min_probability; }
 bool contradicted(const TrackEntry& e, const NegativeRules& rules) { return e.probability > rules.max_probability; }
+
+bool keeps_beside(const EntryRing& track, double since, const EntryRing& other, double distance) {
+  std::size_t own = 0, matched = 0, j = 0;
+  for (std::size_t i = 0; i < track.size(); ++i) {
+    const TrackEntry& e = track[i];
+    if (e.stamp < since) continue;
+    ++own;
+    while (j < other.size() && other[j].sequence < e.sequence) ++j;
+    if (j == other.size() || other[j].sequence != e.sequence) continue;
+    if (std::hypot(e.x - other[j].x, e.y - other[j].y) > distance) return false;
+    ++matched;
+  }
+  return matched >= 4 && 2 * matched >= own;
+}
 
 }  // namespace pnlidar::trajectory_experts

@@ -36,6 +36,7 @@ enum Failure : std::uint32_t {
   kMovedSinceBirth = 1u << 6,  // N-expert: the track has been farther than still_radius from where it was born
   kTooYoung = 1u << 7,     // N-expert: observed for less than still_lifetime since it was born
   kGrewSinceBirth = 1u << 8,  // N-expert: its views since birth do not fit within its largest one
+  kEscorted = 1u << 9,        // P-expert: it keeps beside a taller track (escort_distance)
 };
 
 struct Verdict {
@@ -73,6 +74,14 @@ struct PositiveRules {
   // people and trolleys on a walker's track, not the missed people near the boundary that the
   // corrections are for. 0: none (the paper).
   double min_probability = 0;
+  // Escorted: a track that keeps within escort_distance of another track over its latest
+  // min_duration, and whose median height is at least escort_height below that track's, is
+  // something a person pushes, pulls or leads (a trolley, a pram, a case, a child by the hand):
+  // it walks like a person without being one. Once found so, the track gives no more samples:
+  // a lapse of the test (the person's track coasting) would otherwise give out its whole
+  // buffered walk at once. 0: no such test (the paper).
+  double escort_distance = 0;  // m
+  double escort_height = 0.4;  // m
 
   std::optional<std::string> problem() const;  // a broken combination, named; nullopt when fine
 };
@@ -157,6 +166,11 @@ bool consistent_height(const TrackEntry& e, double median, const PositiveRules& 
 // max_width_ratio's test for entry e of a track whose median width is `median`.
 bool consistent_width(const TrackEntry& e, double median, const PositiveRules& rules);
 bool negative_sample(const TrackEntry& e, const NegativeRules& rules);
+// Whether `track`'s entries since `since` (a stamp) keep within `distance` of `other`'s entries of
+// the same frames: at least 4 of them and half are matched by a frame of `other` (a person and
+// what they push are often one cluster, and then one of the two tracks coasts), and every
+// matched pair is that close.
+bool keeps_beside(const EntryRing& track, double since, const EntryRing& other, double distance);
 // Whether the classifier's P(human) for e contradicts the expert's label beyond the rules'
 // bound (min_probability, max_probability). A cluster seen without a model never is.
 bool contradicted(const TrackEntry& e, const PositiveRules& rules);

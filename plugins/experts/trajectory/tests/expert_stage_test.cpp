@@ -59,6 +59,7 @@ TEST(PExpertStage, TurnsTheNonHumanClustersOfAWalkerOnceClassifiedHumanIntoPosit
   EXPECT_EQ(m["samples"], 59);
   EXPECT_EQ(m["batches"], c.batches.size());
   EXPECT_EQ(m["failed"]["never_human"], 30);  // the wall, every judged frame
+  EXPECT_EQ(m["failed"]["escorted"], 0);
 }
 
 TEST(PExpertStage, NeedsAHumanClusterUnlessRequireHumanIsOff) {
@@ -269,6 +270,9 @@ TEST(ExpertStages, RefuseBrokenParameters) {
   EXPECT_FALSE(testing::StageHarness::validate(stage("experts.p", "max_width_ratio: 0.5")).empty());
   EXPECT_FALSE(testing::StageHarness::validate(stage("experts.p", "max_width_ratio: -1")).empty());
   EXPECT_TRUE(testing::StageHarness::validate(stage("experts.p", "max_width_ratio: 1.3")).empty());
+  EXPECT_FALSE(testing::StageHarness::validate(stage("experts.p", "escort_distance: -1")).empty());
+  EXPECT_FALSE(testing::StageHarness::validate(stage("experts.p", "escort_height: -0.1")).empty());
+  EXPECT_TRUE(testing::StageHarness::validate(stage("experts.p", "escort_distance: 1.5, escort_height: 0.4")).empty());
   EXPECT_FALSE(testing::StageHarness::validate(stage("experts.still_places", "every_correction: 3")).empty());
   EXPECT_TRUE(testing::StageHarness::validate(stage("experts.n", "max_probability: 0.9")).empty());
 }

@@ -212,6 +212,62 @@ TEST(PositiveExpert, MaxWidthRatioRefusesAClusterMergedWithANeighbourOrASliver) 
   EXPECT_THROW(TrajectoryExpert(bad, 600), std::invalid_argument);
 }
 
+// Track 7 (0.9 m tall) walks 1 m ahead of, beside or far from track 8 (`companion_height` tall)
+// for 60 scans; both classified human at frame 10. Returns the frames track 7 gave.
+std::set<std::uint64_t> walk_with_companion(double escort_distance, double companion_height, double dx,
+                                            double dy, std::uint64_t* refusals = nullptr) {
+  PositiveRules rules = walking_rules();
+  rules.escort_distance = escort_distance;
+  TrajectoryExpert x(rules, 600);
+  std::set<std::uint64_t> own;
+  for (std::size_t k = 0; k < 60; ++k) {
+    TrackEntry led = walking_entry(k, 1.0, 0.0, 0.01, k == 10);
+    led.height = 0.9f;
+    TrackEntry companion = walking_entry(k, 1.0, 0.0, 0.01, k == 10);
+    companion.x -= dx, companion.y -= dy;
+    companion.height = float(companion_height);
+    for (const Emitted& e : step(x, k, {{7, led}, {8, companion}}))
+      if (e.sample.track == 7) own.insert(e.sample.sequence);
+  }
+  if (refusals) *refusals = x.counters().failed_escorted;
+  return own;
+}
+
+TEST(PositiveExpert, EscortDistanceRefusesWhatAPersonPushesButNotTwoAdultsSideBySide) {
+  EXPECT_EQ(walk_with_companion(0, 1.7, 1.0, 0).size(), 59u) << "the test off: the trolley is a walker";
+  std::uint64_t refusals = 0;
+  EXPECT_TRUE(walk_with_companion(1.5, 1.7, 1.0, 0, &refusals).empty()) << "a trolley 1 m ahead of its pusher";
+  EXPECT_GT(refusals, 0u);
+  EXPECT_EQ(walk_with_companion(1.5, 1.1, 0, 0.6).size(), 59u) << "beside someone 0.2 m taller: two people";
+  EXPECT_EQ(walk_with_companion(1.5, 1.7, 0, 3.0).size(), 59u) << "3 m from the taller walker: on its own";
+}
+
+TEST(PositiveExpert, EscortDistanceRefusesATrackForGoodOnceFoundBesideATallerOne) {
+  // Track 7 (1.0 m) walks alone for 6 s, then 0.8 m beside track 8 (1.75 m) for 4 s, then alone
+  // again; track 8 coasts (no entry) every other frame, as when the two are one cluster.
+  PositiveRules rules = walking_rules();
+  rules.escort_distance = 1.5;
+  TrajectoryExpert x(rules, 600);
+  std::set<std::uint64_t> small;
+  for (std::size_t k = 0; k < 120; ++k) {
+    TrackEntry c = walking_entry(k, 1.0, 0.0, 0.01, k == 10);
+    c.height = 1.0f;
+    TrackEntry adult = walking_entry(k, 1.0, 0.0, 0.01, k == 10);
+    adult.y = k >= 60 && k < 100 ? 0.8 : 6.0;
+    adult.height = 1.75f;
+    std::vector<Report> reports{{7, c}};
+    reports.push_back(k % 2 ? Report{8, std::nullopt} : Report{8, adult});
+    for (const Emitted& e : step(x, k, reports))
+      if (e.sample.track == 7) small.insert(e.sample.sequence);
+  }
+  ASSERT_FALSE(small.empty());
+  EXPECT_EQ(*small.begin(), 0u) << "alone it is a walker";
+  EXPECT_LT(*small.rbegin(), 100u) << "nothing once it has walked beside the taller track, nor after";
+  PositiveRules bad = walking_rules();
+  bad.escort_distance = -1;
+  EXPECT_THROW(TrajectoryExpert(bad, 600), std::invalid_argument);
+}
+
 TEST(TrajectoryExpert, EvidenceIsTheUnbrokenWalkForPositivesAndTheStillnessSinceBirthForNegatives) {
   TrajectoryExpert p(walking_rules(), 600);
   const auto walked = run_walker(p, 60, {10});
