@@ -11,7 +11,9 @@ description: >
   passes. A walker drags its place along, so a person who walked in and stopped never qualifies.
   P-expert: every cluster of a human-like trajectory whose height is within 0.2 m of the
   track's median (not parts of people) and whose width is within a factor 1.2 of its median (not
-  a person merged with a neighbour). The learner keeps every 4th place and track out of
+  a person merged with a neighbour), unless the track keeps within 1.5 m of a track 0.4 m taller
+  (a trolley and its pusher, a child led by the hand) or its median width is above 0.85 m (a
+  group walking as one cluster). The learner keeps every 4th place and track out of
   training, and a retrained model replaces the one in use only if its mean log-likelihood on
   those long-evidence samples and the hand labels is no worse. Nothing reads the truth.
 seed: 2020
@@ -52,7 +54,8 @@ stages:
   - name: p_expert
     type: experts.p
     inputs: {tracks: track.tracks, detections: classify.detections}
-    params: {require_human: false, max_height_change: 0.2, max_width_ratio: 1.2}
+    params: {require_human: false, max_height_change: 0.2, max_width_ratio: 1.2, escort_distance: 1.5,
+             max_median_width: 0.85}
   - name: n_expert
     type: experts.still_places
     inputs: {detections: classify.detections}

@@ -16,6 +16,7 @@ set:
   - candidates.inputs.clusters=refine.clusters
   - p_expert.max_height_change=0.3
   - p_expert.max_width_ratio=1.3
+  - p_expert.max_median_width=0   # measured with escort_distance only (docs/learning.md)
 stages:
   - name: refine
     type: clustering.refine

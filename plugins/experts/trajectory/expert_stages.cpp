@@ -40,6 +40,7 @@ tx::PositiveRules positive_rules_from(const Params& p) {
   r.min_probability = p.get<double>("min_probability");
   r.escort_distance = p.get<double>("escort_distance");
   r.escort_height = p.get<double>("escort_height");
+  r.max_median_width = p.get<double>("max_median_width");
   return r;
 }
 
@@ -93,6 +94,11 @@ void PositiveExpertStage::declare(Contract& c) {
       .unit("m")
       .doc("how much taller the track beside it must be (median box heights) for escort_distance to refuse a "
            "track; two adults side by side are not refused");
+  c.param<double>("max_median_width", 0.0)
+      .at_least(0)
+      .unit("m")
+      .doc("a track whose clusters' median box width (horizontal diagonal) is above this is refused: two or "
+           "three people walking side by side as one cluster (0: no such test, the paper)");
 }
 
 template <>
@@ -234,6 +240,7 @@ nlohmann::json TrajectoryExpertStage<K>::metrics() const {
   if constexpr (K == ExpertKind::Positive) {
     m["failed"]["never_human"] = expert_->counters().failed_never_human;
     m["failed"]["escorted"] = expert_->counters().failed_escorted;
+    m["failed"]["too_wide"] = expert_->counters().failed_too_wide;
     m["carried"] = expert_->counters().carried;
     m["inconsistent_height"] = expert_->counters().inconsistent_height;
     m["inconsistent_width"] = expert_->counters().inconsistent_width;

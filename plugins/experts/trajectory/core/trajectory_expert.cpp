@@ -79,13 +79,7 @@ void TrajectoryExpert::judge(std::int64_t id, Track& t) {
         }
       },
       rules_);
-  if (const auto* p = std::get_if<PositiveRules>(&rules_); p && v.accepted) {
-    t.escorted = t.escorted || escorted(id, t, *p);
-    if (t.escorted) {
-      v.failures |= kEscorted;
-      v.accepted = false;
-    }
-  }
+  if (const auto* p = std::get_if<PositiveRules>(&rules_); p && v.accepted) check_whole_track(id, t, *p, v);
   t.accepted_now = v.accepted;
   if (!v.judged) return;
   if (const auto* p = std::get_if<PositiveRules>(&rules_)) {
@@ -108,6 +102,7 @@ void TrajectoryExpert::judge(std::int64_t id, Track& t) {
   counters_.failed_too_young += (v.failures & kTooYoung) != 0;
   counters_.failed_grown_since_birth += (v.failures & kGrewSinceBirth) != 0;
   counters_.failed_escorted += (v.failures & kEscorted) != 0;
+  counters_.failed_too_wide += (v.failures & kTooWide) != 0;
   if (!v.accepted) {
     carry(id, t);
     return;
@@ -119,6 +114,13 @@ void TrajectoryExpert::judge(std::int64_t id, Track& t) {
   const std::size_t end = v.stats.first + v.stats.entries;
   for (std::size_t i = v.stats.first; i < end; ++i)
     if (!offer(id, t, i)) break;
+}
+
+void TrajectoryExpert::check_whole_track(std::int64_t id, Track& t, const PositiveRules& rules, Verdict& v) {
+  t.escorted = t.escorted || escorted(id, t, rules);
+  if (t.escorted) v.failures |= kEscorted;
+  if (rules.max_median_width > 0 && median_width(t.ring) > rules.max_median_width) v.failures |= kTooWide;
+  v.accepted = v.failures == 0;
 }
 
 bool TrajectoryExpert::escorted(std::int64_t id, const Track& t, const PositiveRules& rules) const {

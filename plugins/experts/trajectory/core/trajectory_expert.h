@@ -40,6 +40,7 @@ struct ExpertCounters {
   std::uint64_t failed_path = 0, failed_speed = 0, failed_variance = 0, failed_spread = 0, failed_never_human = 0;
   std::uint64_t failed_moved_since_birth = 0, failed_too_young = 0, failed_grown_since_birth = 0;
   std::uint64_t failed_escorted = 0;  // P-expert: judgements refused by escort_distance
+  std::uint64_t failed_too_wide = 0;  // P-expert: judgements refused by max_median_width
   std::uint64_t spaced_out = 0;  // entries of accepted stretches skipped by min_interval
   std::uint64_t carried = 0;     // P-expert: samples of tracks no longer accepted (carry_time)
   std::uint64_t inconsistent_height = 0;  // P-expert: clusters refused by max_height_change
@@ -108,6 +109,9 @@ class TrajectoryExpert {
   double evidence_of(const Track& t) const;
 
   void judge(std::int64_t id, Track& t);
+  // P-expert: the tests on the track as a whole that an accepted walk must pass too
+  // (escort_distance, max_median_width); adds their failures to v.
+  void check_whole_track(std::int64_t id, Track& t, const PositiveRules& rules, Verdict& v);
   // P-expert, escort_distance: whether track `id` keeps beside a taller live track.
   bool escorted(std::int64_t id, const Track& t, const PositiveRules& rules) const;
   void emit(std::int64_t id, Track& t, std::size_t i);

@@ -42,6 +42,7 @@ std::optional<std::string> PositiveRules::problem() const {
   if (!(min_probability >= 0 && min_probability < 1)) return "min_probability must be in [0, 1)";
   if (!(escort_distance >= 0)) return "escort_distance must be >= 0";
   if (!(escort_height >= 0)) return "escort_height must be >= 0";
+  if (!(max_median_width >= 0)) return "max_median_width must be >= 0";
   return std::nullopt;
 }
 

@@ -37,6 +37,7 @@ enum Failure : std::uint32_t {
   kTooYoung = 1u << 7,     // N-expert: observed for less than still_lifetime since it was born
   kGrewSinceBirth = 1u << 8,  // N-expert: its views since birth do not fit within its largest one
   kEscorted = 1u << 9,        // P-expert: it keeps beside a taller track (escort_distance)
+  kTooWide = 1u << 10,        // P-expert: its clusters' median width is above max_median_width
 };
 
 struct Verdict {
@@ -82,6 +83,10 @@ struct PositiveRules {
   // buffered walk at once. 0: no such test (the paper).
   double escort_distance = 0;  // m
   double escort_height = 0.4;  // m
+  // A track whose clusters' median width (the horizontal diagonal of the box) is above this is
+  // two or three people walking as one cluster (a group side by side), not one person: a
+  // person's box is about 0.4-0.8 m across whichever way they face. 0: no such test (the paper).
+  double max_median_width = 0;  // m
 
   std::optional<std::string> problem() const;  // a broken combination, named; nullopt when fine
 };

@@ -60,6 +60,7 @@ TEST(PExpertStage, TurnsTheNonHumanClustersOfAWalkerOnceClassifiedHumanIntoPosit
   EXPECT_EQ(m["batches"], c.batches.size());
   EXPECT_EQ(m["failed"]["never_human"], 30);  // the wall, every judged frame
   EXPECT_EQ(m["failed"]["escorted"], 0);
+  EXPECT_EQ(m["failed"]["too_wide"], 0);
 }
 
 TEST(PExpertStage, NeedsAHumanClusterUnlessRequireHumanIsOff) {
@@ -273,6 +274,7 @@ TEST(ExpertStages, RefuseBrokenParameters) {
   EXPECT_FALSE(testing::StageHarness::validate(stage("experts.p", "escort_distance: -1")).empty());
   EXPECT_FALSE(testing::StageHarness::validate(stage("experts.p", "escort_height: -0.1")).empty());
   EXPECT_TRUE(testing::StageHarness::validate(stage("experts.p", "escort_distance: 1.5, escort_height: 0.4")).empty());
+  EXPECT_FALSE(testing::StageHarness::validate(stage("experts.p", "max_median_width: -0.5")).empty());
   EXPECT_FALSE(testing::StageHarness::validate(stage("experts.still_places", "every_correction: 3")).empty());
   EXPECT_TRUE(testing::StageHarness::validate(stage("experts.n", "max_probability: 0.9")).empty());
 }

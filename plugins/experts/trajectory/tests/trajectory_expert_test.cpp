@@ -268,6 +268,33 @@ TEST(PositiveExpert, EscortDistanceRefusesATrackForGoodOnceFoundBesideATallerOne
   EXPECT_THROW(TrajectoryExpert(bad, 600), std::invalid_argument);
 }
 
+TEST(PositiveExpert, MaxMedianWidthRefusesAGroupWalkingAsOneCluster) {
+  // Track 7: two people side by side, one cluster 1.0 m across, except 10 scans where they
+  // came apart (0.55 m); track 8: one person, 0.6 m, 0.85 m once (arms out).
+  auto run = [](double max_width) {
+    PositiveRules rules = walking_rules();
+    rules.max_median_width = max_width;
+    TrajectoryExpert x(rules, 600);
+    std::map<std::int64_t, std::size_t> given;
+    for (std::size_t k = 0; k < 60; ++k) {
+      TrackEntry pair = walking_entry(k, 1.0, 0.0, 0.01, k == 10);
+      pair.width = k >= 20 && k < 30 ? 0.55f : 1.0f;
+      TrackEntry one = walking_entry(k, 1.0, 0.0, 0.01, k == 10);
+      one.y = 5;
+      one.width = k == 40 ? 0.85f : 0.6f;
+      for (const Emitted& e : step(x, k, {{7, pair}, {8, one}})) ++given[e.sample.track];
+    }
+    return std::make_pair(given, x.counters().failed_too_wide);
+  };
+  const auto [plain, none] = run(0);
+  EXPECT_EQ(plain.at(7), 59u);
+  EXPECT_EQ(none, 0u);
+  const auto [checked, refused] = run(0.85);
+  EXPECT_EQ(checked.count(7), 0u) << "the pair's median is 1.0 m";
+  EXPECT_EQ(checked.at(8), 59u) << "one wide cluster does not move the median";
+  EXPECT_GT(refused, 0u);
+}
+
 TEST(TrajectoryExpert, EvidenceIsTheUnbrokenWalkForPositivesAndTheStillnessSinceBirthForNegatives) {
   TrajectoryExpert p(walking_rules(), 600);
   const auto walked = run_walker(p, 60, {10});
