@@ -11,7 +11,9 @@ description: >
   over the people that have a cluster, is a little lower, since those are harder. Its offline
   baseline is offline_fidgeting_refined.yaml. The P-expert keeps the 0.3 m and 1.3 it was
   measured with: the 0.2 m and 1.2 of online_places.yaml end lower on refined clusters (mean
-  0.920 against 0.924, docs/learning.md). Nothing reads the truth.
+  0.920 against 0.924, docs/learning.md). It inherits the escort rule (trolleys beside their
+  pushers are no positives: mean 0.924 -> 0.929) but not the width rule, which was not measured
+  on refined clusters. Nothing reads the truth.
 set:
   - candidates.inputs.clusters=refine.clusters
   - p_expert.max_height_change=0.3
