@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <limits>
 #include <map>
 #include <optional>
@@ -212,23 +213,34 @@ TEST(PositiveExpert, MaxWidthRatioRefusesAClusterMergedWithANeighbourOrASliver) 
   EXPECT_THROW(TrajectoryExpert(bad, 600), std::invalid_argument);
 }
 
-// Track 7 (0.9 m tall) walks 1 m ahead of, beside or far from track 8 (`companion_height` tall)
-// for 60 scans; both classified human at frame 10. Returns the frames track 7 gave.
+// Track 7, `own_height` tall, walks at 1 m/s for `frames` scans beside track 8, whose entry at
+// scan k is other(k) (none: it coasts); both classified human at frame 10. Returns the frames
+// track 7 gave.
+std::set<std::uint64_t> walk_beside(TrajectoryExpert& x, std::size_t frames, float own_height,
+                                    const std::function<std::optional<TrackEntry>(std::size_t)>& other) {
+  std::set<std::uint64_t> own;
+  for (std::size_t k = 0; k < frames; ++k) {
+    TrackEntry e = walking_entry(k, 1.0, 0.0, 0.01, k == 10);
+    e.height = own_height;
+    for (const Emitted& out : step(x, k, {{7, e}, {8, other(k)}}))
+      if (out.sample.track == 7) own.insert(out.sample.sequence);
+  }
+  return own;
+}
+
+// Track 7 (0.9 m tall) walks dx behind / dy beside track 8 (`companion_height` tall) for 60
+// scans.
 std::set<std::uint64_t> walk_with_companion(double escort_distance, double companion_height, double dx,
                                             double dy, std::uint64_t* refusals = nullptr) {
   PositiveRules rules = walking_rules();
   rules.escort_distance = escort_distance;
   TrajectoryExpert x(rules, 600);
-  std::set<std::uint64_t> own;
-  for (std::size_t k = 0; k < 60; ++k) {
-    TrackEntry led = walking_entry(k, 1.0, 0.0, 0.01, k == 10);
-    led.height = 0.9f;
+  const auto own = walk_beside(x, 60, 0.9f, [&](std::size_t k) {
     TrackEntry companion = walking_entry(k, 1.0, 0.0, 0.01, k == 10);
     companion.x -= dx, companion.y -= dy;
     companion.height = float(companion_height);
-    for (const Emitted& e : step(x, k, {{7, led}, {8, companion}}))
-      if (e.sample.track == 7) own.insert(e.sample.sequence);
-  }
+    return std::optional<TrackEntry>(companion);
+  });
   if (refusals) *refusals = x.counters().failed_escorted;
   return own;
 }
@@ -248,18 +260,13 @@ TEST(PositiveExpert, EscortDistanceRefusesATrackForGoodOnceFoundBesideATallerOne
   PositiveRules rules = walking_rules();
   rules.escort_distance = 1.5;
   TrajectoryExpert x(rules, 600);
-  std::set<std::uint64_t> small;
-  for (std::size_t k = 0; k < 120; ++k) {
-    TrackEntry c = walking_entry(k, 1.0, 0.0, 0.01, k == 10);
-    c.height = 1.0f;
+  const auto small = walk_beside(x, 120, 1.0f, [](std::size_t k) -> std::optional<TrackEntry> {
+    if (k % 2) return std::nullopt;
     TrackEntry adult = walking_entry(k, 1.0, 0.0, 0.01, k == 10);
     adult.y = k >= 60 && k < 100 ? 0.8 : 6.0;
     adult.height = 1.75f;
-    std::vector<Report> reports{{7, c}};
-    reports.push_back(k % 2 ? Report{8, std::nullopt} : Report{8, adult});
-    for (const Emitted& e : step(x, k, reports))
-      if (e.sample.track == 7) small.insert(e.sample.sequence);
-  }
+    return adult;
+  });
   ASSERT_FALSE(small.empty());
   EXPECT_EQ(*small.begin(), 0u) << "alone it is a walker";
   EXPECT_LT(*small.rbegin(), 100u) << "nothing once it has walked beside the taller track, nor after";
