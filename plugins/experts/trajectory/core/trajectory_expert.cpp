@@ -79,13 +79,13 @@ void TrajectoryExpert::judge(std::int64_t id, Track& t) {
         }
       },
       rules_);
-  if (const auto* p = std::get_if<PositiveRules>(&rules_); p && v.accepted) check_whole_track(id, t, *p, v);
+  if (const auto* p = std::get_if<PositiveRules>(&rules_); p && v.judged) {
+    if (p->max_height_change > 0 || p->escort_distance > 0) median_height_ = median_height(t.ring);
+    if (p->max_width_ratio > 0 || p->max_median_width > 0) median_width_ = median_width(t.ring);
+    if (v.accepted) check_whole_track(id, t, *p, v);
+  }
   t.accepted_now = v.accepted;
   if (!v.judged) return;
-  if (const auto* p = std::get_if<PositiveRules>(&rules_)) {
-    if (p->max_height_change > 0) median_height_ = median_height(t.ring);
-    if (p->max_width_ratio > 0) median_width_ = median_width(t.ring);
-  }
   if (!v.accepted)
     t.accepted_since = -1;
   else if (t.accepted_since < 0)
@@ -119,7 +119,7 @@ void TrajectoryExpert::judge(std::int64_t id, Track& t) {
 void TrajectoryExpert::check_whole_track(std::int64_t id, Track& t, const PositiveRules& rules, Verdict& v) {
   t.escorted = t.escorted || escorted(id, t, rules);
   if (t.escorted) v.failures |= kEscorted;
-  if (rules.max_median_width > 0 && median_width(t.ring) > rules.max_median_width) v.failures |= kTooWide;
+  if (rules.max_median_width > 0 && median_width_ > rules.max_median_width) v.failures |= kTooWide;
   v.accepted = v.failures == 0;
 }
 
@@ -127,13 +127,11 @@ bool TrajectoryExpert::escorted(std::int64_t id, const Track& t, const PositiveR
   if (rules.escort_distance <= 0 || t.ring.empty()) return false;
   const TrackEntry& last = t.ring.back();
   const double since = last.stamp - rules.min_duration;
-  double own_height = -1;  // computed once a neighbour is near
   for (const auto& [other_id, other] : tracks_) {
     if (other_id == id || other.ring.empty()) continue;
     const TrackEntry& near = other.ring.back();
     if (std::hypot(near.x - last.x, near.y - last.y) > rules.escort_distance) continue;
-    if (own_height < 0) own_height = median_height(t.ring);
-    if (median_height(other.ring) < own_height + rules.escort_height) continue;
+    if (median_height(other.ring) < median_height_ + rules.escort_height) continue;
     if (keeps_beside(t.ring, since, other.ring, rules.escort_distance)) return true;
   }
   return false;

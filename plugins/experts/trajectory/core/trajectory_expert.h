@@ -112,7 +112,8 @@ class TrajectoryExpert {
   // P-expert: the tests on the track as a whole that an accepted walk must pass too
   // (escort_distance, max_median_width); adds their failures to v.
   void check_whole_track(std::int64_t id, Track& t, const PositiveRules& rules, Verdict& v);
-  // P-expert, escort_distance: whether track `id` keeps beside a taller live track.
+  // P-expert, escort_distance: whether track `id` (whose median height is median_height_) keeps
+  // beside a taller live track.
   bool escorted(std::int64_t id, const Track& t, const PositiveRules& rules) const;
   void emit(std::int64_t id, Track& t, std::size_t i);
 
@@ -123,8 +124,8 @@ class TrajectoryExpert {
   std::uint64_t frame_ = 0;
   std::map<std::int64_t, Track> tracks_;  // ordered: samples come out in a fixed order
   std::vector<EntryRing> spare_rings_;    // storage of forgotten tracks, for the next ones
-  double median_height_ = 0;  // P-expert: of the track being judged (max_height_change)
-  double median_width_ = 0;   // P-expert: of the track being judged (max_width_ratio)
+  double median_height_ = 0;  // P-expert: of the track being judged (max_height_change, escort_distance)
+  double median_width_ = 0;   // P-expert: of the track being judged (max_width_ratio, max_median_width)
   std::vector<ExpertSample> samples_;
   std::vector<float> sample_rows_;
   ExpertCounters counters_;
